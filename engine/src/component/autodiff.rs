@@ -1,0 +1,413 @@
+//! The blanket adapter from a generic component to the erased [`Discipline`].
+//!
+//! It evaluates in `f64` and linearizes by seeding `Dual64` numbers, one pass per column colour of
+//! the declared sparsity ([`Pattern`]). The dual buffers are allocated once, at construction, and
+//! reused on every linearization. An implicit component's states are found by a damped Newton
+//! iteration on its own residuals, with the Jacobian from the same dual passes.
+
+use super::io::{Inputs, Io, Outputs, PartialWrt};
+use super::sparsity::{Pattern, Sparsity};
+use super::traits::{ComputeError, Discipline, ExplicitComponent, ImplicitComponent, Kind};
+use nalgebra::{DMatrix, DVector};
+use num_dual::Dual64;
+use std::marker::PhantomData;
+
+/// Marker: the wrapped component is explicit.
+#[derive(Debug)]
+pub struct ExplicitKind;
+/// Marker: the wrapped component is implicit.
+#[derive(Debug)]
+pub struct ImplicitKind;
+
+/// A generic component made into an object-safe [`Discipline`] with AD partials.
+#[derive(Debug)]
+pub struct AutoDiff<C, K> {
+    component: C,
+    io: Io,
+    pattern: Pattern,
+    /// Columns to seed, per colour.
+    seeds: Vec<Vec<usize>>,
+    /// Nonzero indices to read, per colour.
+    reads: Vec<Vec<usize>>,
+    dual_in: Vec<Dual64>,
+    dual_states: Vec<Dual64>,
+    dual_out: Vec<Dual64>,
+    _kind: PhantomData<K>,
+}
+
+impl<C: ExplicitComponent> AutoDiff<C, ExplicitKind> {
+    /// Runs the component's `setup` and prepares its pattern and buffers.
+    pub fn explicit(mut component: C) -> Result<Self, String> {
+        let mut io = Io::new();
+        component.setup(&mut io);
+        Self::prepared(component, io, false)
+    }
+}
+
+impl<C: ImplicitComponent> AutoDiff<C, ImplicitKind> {
+    /// Runs the component's `setup` and prepares its pattern and buffers.
+    pub fn implicit(mut component: C) -> Result<Self, String> {
+        let mut io = Io::new();
+        component.setup(&mut io);
+        Self::prepared(component, io, true)
+    }
+}
+
+impl<C, K> AutoDiff<C, K> {
+    fn prepared(component: C, io: Io, implicit: bool) -> Result<Self, String> {
+        if !io.errors().is_empty() {
+            return Err(io.errors().join("; "));
+        }
+        if implicit && io.outputs().is_empty() {
+            return Err("an implicit component needs at least one state".into());
+        }
+        let pattern = build_pattern(&io, implicit)?;
+        let mut seeds = vec![Vec::new(); pattern.colours];
+        let mut has_entry = vec![false; pattern.ncols];
+        for &c in &pattern.cols {
+            has_entry[c] = true;
+        }
+        for (c, &k) in pattern.colour.iter().enumerate() {
+            if has_entry[c] {
+                seeds[k].push(c);
+            }
+        }
+        let mut reads = vec![Vec::new(); pattern.colours];
+        for (nz, &c) in pattern.cols.iter().enumerate() {
+            reads[pattern.colour[c]].push(nz);
+        }
+        let (n_in, n_out) = (io.input_len(), io.output_len());
+        Ok(Self {
+            component,
+            io,
+            pattern,
+            seeds,
+            reads,
+            dual_in: vec![Dual64::from(0.0); n_in],
+            dual_states: vec![Dual64::from(0.0); if implicit { n_out } else { 0 }],
+            dual_out: vec![Dual64::from(0.0); n_out],
+            _kind: PhantomData,
+        })
+    }
+
+    /// The wrapped component.
+    pub fn component(&self) -> &C {
+        &self.component
+    }
+
+    fn check_finite(&self, values: &[f64], what: &str) -> Result<(), ComputeError> {
+        if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+            let var = self
+                .io
+                .outputs()
+                .iter()
+                .find(|v| k >= v.offset && k < v.offset + v.size())
+                .map(|v| v.name.as_str())
+                .unwrap_or("?");
+            return Err(ComputeError::new(format!(
+                "{what} `{var}` is {} (element {k})",
+                values[k]
+            )));
+        }
+        Ok(())
+    }
+
+    /// Loads real parts into the dual buffers and seeds colour `k`.
+    fn seed(&mut self, inputs: &[f64], states: &[f64], k: usize) {
+        let n_in = self.dual_in.len();
+        for (d, &v) in self.dual_in.iter_mut().zip(inputs) {
+            *d = Dual64::new(v, 0.0);
+        }
+        for (d, &v) in self.dual_states.iter_mut().zip(states) {
+            *d = Dual64::new(v, 0.0);
+        }
+        for &c in &self.seeds[k] {
+            if c < n_in {
+                self.dual_in[c].eps = 1.0;
+            } else {
+                self.dual_states[c - n_in].eps = 1.0;
+            }
+        }
+    }
+
+    fn harvest(&self, k: usize, values: &mut [f64]) {
+        for &nz in &self.reads[k] {
+            values[nz] = self.dual_out[self.pattern.rows[nz]].eps;
+        }
+    }
+}
+
+fn build_pattern(io: &Io, implicit: bool) -> Result<Pattern, String> {
+    let n_in = io.input_len();
+    let mut positions = Vec::new();
+    let mut add = |of: usize, wrt: PartialWrt, sparsity: &Sparsity| -> Result<(), String> {
+        let out = io
+            .outputs()
+            .get(of)
+            .ok_or_else(|| format!("partials declared of unknown output #{of}"))?;
+        let (var, col0) = match wrt {
+            PartialWrt::Input(j) => (io.inputs().get(j), 0),
+            PartialWrt::Output(j) => (io.outputs().get(j), n_in),
+        };
+        let var = var.ok_or("partials declared with respect to an unknown variable")?;
+        let block = sparsity
+            .positions(out.size(), var.size())
+            .map_err(|e| format!("partials of `{}` wrt `{}`: {e}", out.name, var.name))?;
+        for (r, c) in block {
+            positions.push((out.offset + r, col0 + var.offset + c));
+        }
+        Ok(())
+    };
+    if io.partials().is_empty() {
+        for of in 0..io.outputs().len() {
+            for j in 0..io.inputs().len() {
+                add(of, PartialWrt::Input(j), &Sparsity::Dense)?;
+            }
+            if implicit {
+                for j in 0..io.outputs().len() {
+                    add(of, PartialWrt::Output(j), &Sparsity::Dense)?;
+                }
+            }
+        }
+    } else {
+        for p in io.partials() {
+            if !implicit && matches!(p.wrt, PartialWrt::Output(_)) {
+                return Err("an explicit component cannot declare partials wrt its outputs".into());
+            }
+            add(p.of, p.wrt, &p.sparsity)?;
+        }
+    }
+    let ncols = n_in + if implicit { io.output_len() } else { 0 };
+    Ok(Pattern::new(io.output_len(), ncols, positions))
+}
+
+impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
+    fn io(&self) -> &Io {
+        &self.io
+    }
+
+    fn kind(&self) -> Kind {
+        Kind::Explicit
+    }
+
+    fn pattern(&self) -> &Pattern {
+        &self.pattern
+    }
+
+    fn solve(&mut self, inputs: &[f64], outputs: &mut [f64]) -> Result<(), ComputeError> {
+        self.component
+            .compute(&Inputs::new(inputs), &mut Outputs::new(outputs))?;
+        self.check_finite(outputs, "output")
+    }
+
+    fn residuals(
+        &mut self,
+        inputs: &[f64],
+        outputs: &[f64],
+        residuals: &mut [f64],
+    ) -> Result<(), ComputeError> {
+        self.solve(inputs, residuals)?;
+        for (r, &y) in residuals.iter_mut().zip(outputs) {
+            *r = y - *r;
+        }
+        Ok(())
+    }
+
+    fn linearize(
+        &mut self,
+        inputs: &[f64],
+        _outputs: &[f64],
+        values: &mut [f64],
+    ) -> Result<(), ComputeError> {
+        for k in 0..self.pattern.colours {
+            self.seed(inputs, &[], k);
+            self.component.compute(
+                &Inputs::new(&self.dual_in),
+                &mut Outputs::new(&mut self.dual_out),
+            )?;
+            self.harvest(k, values);
+        }
+        check_partials_finite(values)
+    }
+}
+
+fn check_partials_finite(values: &[f64]) -> Result<(), ComputeError> {
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(k) => Err(ComputeError::new(format!(
+            "partial derivative #{k} is {}",
+            values[k]
+        ))),
+        None => Ok(()),
+    }
+}
+
+impl<C: ImplicitComponent> AutoDiff<C, ImplicitKind> {
+    fn residuals_of(
+        &self,
+        inputs: &[f64],
+        states: &[f64],
+        residuals: &mut [f64],
+    ) -> Result<(), ComputeError> {
+        self.component.residual(
+            &Inputs::new(inputs),
+            &Inputs::new(states),
+            &mut Outputs::new(residuals),
+        )
+    }
+}
+
+fn max_norm(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+impl<C: ImplicitComponent> Discipline for AutoDiff<C, ImplicitKind> {
+    fn io(&self) -> &Io {
+        &self.io
+    }
+
+    fn kind(&self) -> Kind {
+        Kind::Implicit
+    }
+
+    fn pattern(&self) -> &Pattern {
+        &self.pattern
+    }
+
+    fn solve(&mut self, inputs: &[f64], outputs: &mut [f64]) -> Result<(), ComputeError> {
+        let n = outputs.len();
+        let n_in = inputs.len();
+        let tol = self.component.tolerance();
+        let mut r = vec![0.0; n];
+        let mut trial = vec![0.0; n];
+        let mut r_trial = vec![0.0; n];
+        let mut jac = vec![0.0; self.pattern.nnz()];
+        self.residuals_of(inputs, outputs, &mut r)?;
+        let mut norm = max_norm(&r);
+        for _ in 0..self.component.max_iterations() {
+            if norm <= tol {
+                return self.check_finite(outputs, "state");
+            }
+            self.linearize(inputs, outputs, &mut jac)?;
+            let mut a = DMatrix::<f64>::zeros(n, n);
+            for (nz, &v) in jac.iter().enumerate() {
+                let c = self.pattern.cols[nz];
+                if c >= n_in {
+                    a[(self.pattern.rows[nz], c - n_in)] += v;
+                }
+            }
+            let step = a
+                .lu()
+                .solve(&DVector::from_iterator(n, r.iter().map(|v| -v)))
+                .ok_or_else(|| ComputeError::new("the residual Jacobian is singular"))?;
+            let mut t = 1.0;
+            loop {
+                for i in 0..n {
+                    trial[i] = outputs[i] + t * step[i];
+                }
+                let ok = self.residuals_of(inputs, &trial, &mut r_trial).is_ok();
+                let trial_norm = max_norm(&r_trial);
+                if ok && trial_norm.is_finite() && trial_norm < (1.0 - 1e-4 * t) * norm {
+                    break;
+                }
+                t *= 0.5;
+                if t < 1e-6 {
+                    break;
+                }
+            }
+            outputs.copy_from_slice(&trial);
+            r.copy_from_slice(&r_trial);
+            norm = max_norm(&r);
+        }
+        if norm <= tol {
+            return self.check_finite(outputs, "state");
+        }
+        Err(ComputeError::new(format!(
+            "Newton on the states did not converge: residual {norm:.3e} after {} iterations",
+            self.component.max_iterations()
+        )))
+    }
+
+    fn residuals(
+        &mut self,
+        inputs: &[f64],
+        outputs: &[f64],
+        residuals: &mut [f64],
+    ) -> Result<(), ComputeError> {
+        self.residuals_of(inputs, outputs, residuals)?;
+        self.check_finite(residuals, "residual of")
+    }
+
+    fn linearize(
+        &mut self,
+        inputs: &[f64],
+        outputs: &[f64],
+        values: &mut [f64],
+    ) -> Result<(), ComputeError> {
+        for k in 0..self.pattern.colours {
+            self.seed(inputs, outputs, k);
+            self.component.residual(
+                &Inputs::new(&self.dual_in),
+                &Inputs::new(&self.dual_states),
+                &mut Outputs::new(&mut self.dual_out),
+            )?;
+            self.harvest(k, values);
+        }
+        check_partials_finite(values)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::component::{Input, Output, VarSpec};
+    use crate::scalar::Scalar;
+
+    /// a x² + b x + c = 0 for x, the classic implicit test component (OpenMDAO's QuadraticComp).
+    struct Quadratic {
+        h: Option<(Input, Input, Input, Output)>,
+    }
+
+    impl ImplicitComponent for Quadratic {
+        fn setup(&mut self, io: &mut Io) {
+            let a = io.add_input("a", VarSpec::scalar(1.0));
+            let b = io.add_input("b", VarSpec::scalar(1.0));
+            let c = io.add_input("c", VarSpec::scalar(1.0));
+            let x = io.add_output("x", VarSpec::scalar(5.0));
+            self.h = Some((a, b, c, x));
+        }
+        fn residual<S: Scalar>(
+            &self,
+            i: &Inputs<S>,
+            s: &Inputs<S>,
+            r: &mut Outputs<S>,
+        ) -> Result<(), ComputeError> {
+            let (a, b, c, x) = self.h.unwrap();
+            let xv = s.state(x);
+            r.set(x, i.scalar(a) * xv * xv + i.scalar(b) * xv + i.scalar(c));
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn implicit_component_solves_and_linearizes() {
+        let mut d = AutoDiff::implicit(Quadratic { h: None }).unwrap();
+        // a=2, b=-8, c=6: roots 1 and 3; from 5 Newton reaches 3
+        let inputs = [2.0, -8.0, 6.0];
+        let mut x = [5.0];
+        d.solve(&inputs, &mut x).unwrap();
+        assert!((x[0] - 3.0).abs() < 1e-12);
+        let mut jac = vec![0.0; d.pattern().nnz()];
+        d.linearize(&inputs, &x, &mut jac).unwrap();
+        // dR/da = x², dR/db = x, dR/dc = 1, dR/dx = 2ax + b
+        for (got, want) in jac.iter().zip([9.0, 3.0, 1.0, 4.0]) {
+            assert!((got - want).abs() < 1e-10, "{got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn singular_newton_is_an_error_not_a_panic() {
+        let mut d = AutoDiff::implicit(Quadratic { h: None }).unwrap();
+        let mut x = [5.0];
+        assert!(d.solve(&[0.0, 0.0, 1.0], &mut x).is_err());
+    }
+}

@@ -1,0 +1,136 @@
+//! The user-facing component traits and the erased trait the engine drives.
+
+use super::io::{Inputs, Io, Outputs};
+use super::sparsity::Pattern;
+use crate::scalar::Scalar;
+
+/// A component evaluation that could not produce a result (an inner solve failed, an input is
+/// outside the model's validity range). The engine adds the component's name and inputs.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{message}")]
+pub struct ComputeError {
+    /// What went wrong.
+    pub message: String,
+}
+
+impl ComputeError {
+    /// An error with a message.
+    pub fn new(message: impl Into<String>) -> Self {
+        Self {
+            message: message.into(),
+        }
+    }
+}
+
+impl From<String> for ComputeError {
+    fn from(message: String) -> Self {
+        Self { message }
+    }
+}
+
+/// A discipline that computes its outputs directly from its inputs.
+///
+/// ```
+/// use solstice_engine::prelude::*;
+///
+/// /// y = a·x², vectorized: element i of y depends on element i of x only.
+/// struct Square { n: usize, a: f64, x: Option<Input>, y: Option<Output> }
+///
+/// impl ExplicitComponent for Square {
+///     fn setup(&mut self, io: &mut Io) {
+///         let x = io.add_input("x", VarSpec::vector(self.n, 1.0).units("m"));
+///         let y = io.add_output("y", VarSpec::vector(self.n, 0.0).units("m*m"));
+///         io.declare_partials(y, x, Sparsity::Diagonal);
+///         (self.x, self.y) = (Some(x), Some(y));
+///     }
+///     fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
+///         let (x, y) = (self.x.unwrap(), self.y.unwrap());
+///         for (yk, &xk) in o[y].iter_mut().zip(&i[x]) {
+///             *yk = xk * xk * self.a;
+///         }
+///         Ok(())
+///     }
+/// }
+///
+/// let mut d = AutoDiff::explicit(Square { n: 1000, a: 3.0, x: None, y: None }).unwrap();
+/// assert_eq!(d.dual_passes(), 1); // diagonal: one pass whatever n is
+/// let x = vec![2.0; 1000];
+/// let mut jac = vec![0.0; d.pattern().nnz()];
+/// d.linearize(&x, &[], &mut jac).unwrap();
+/// assert_eq!(jac[0], 12.0);
+/// ```
+pub trait ExplicitComponent: Send + 'static {
+    /// Declares inputs, outputs and partials, keeping the handles.
+    fn setup(&mut self, io: &mut Io);
+    /// Writes outputs from inputs, generically over the scalar.
+    fn compute<S: Scalar>(
+        &self,
+        inputs: &Inputs<S>,
+        outputs: &mut Outputs<S>,
+    ) -> Result<(), ComputeError>;
+}
+
+/// A discipline defined by residuals `R(inputs, states) = 0`, one residual per state element.
+pub trait ImplicitComponent: Send + 'static {
+    /// Declares inputs, states (as outputs) and partials, keeping the handles.
+    fn setup(&mut self, io: &mut Io);
+    /// Writes the residuals (laid out like the states) from inputs and states.
+    fn residual<S: Scalar>(
+        &self,
+        inputs: &Inputs<S>,
+        states: &Inputs<S>,
+        residuals: &mut Outputs<S>,
+    ) -> Result<(), ComputeError>;
+    /// Residual tolerance (max norm) of the component's own Newton solve.
+    fn tolerance(&self) -> f64 {
+        1e-12
+    }
+    /// Iteration limit of the component's own Newton solve.
+    fn max_iterations(&self) -> usize {
+        50
+    }
+}
+
+/// Whether a discipline computes outputs or holds residuals.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Outputs computed from inputs.
+    Explicit,
+    /// States defined by residuals.
+    Implicit,
+}
+
+/// The erased, object-safe discipline the engine drives (evaluations in `f64`).
+///
+/// Partials are in the discipline's natural form, on [`Discipline::pattern`]: rows are outputs
+/// (residuals); columns are inputs, then, for an implicit discipline, states.
+/// Explicit: `∂f/∂x`. Implicit: `∂R/∂x` and `∂R/∂y`.
+pub trait Discipline: Send {
+    /// The declared variables.
+    fn io(&self) -> &Io;
+    /// Explicit or implicit.
+    fn kind(&self) -> Kind;
+    /// The partials' pattern and its column colouring.
+    fn pattern(&self) -> &Pattern;
+    /// Dual passes one linearization takes (the colour count).
+    fn dual_passes(&self) -> usize {
+        self.pattern().colours
+    }
+    /// Explicit: writes `outputs = f(inputs)`. Implicit: solves `R = 0` for the states, starting
+    /// from the values in `outputs`.
+    fn solve(&mut self, inputs: &[f64], outputs: &mut [f64]) -> Result<(), ComputeError>;
+    /// Residuals: explicit `outputs − f(inputs)`, implicit `R(inputs, outputs)`.
+    fn residuals(
+        &mut self,
+        inputs: &[f64],
+        outputs: &[f64],
+        residuals: &mut [f64],
+    ) -> Result<(), ComputeError>;
+    /// Partials at (inputs, outputs), values in the order of [`Discipline::pattern`].
+    fn linearize(
+        &mut self,
+        inputs: &[f64],
+        outputs: &[f64],
+        values: &mut [f64],
+    ) -> Result<(), ComputeError>;
+}

@@ -1,0 +1,335 @@
+//! Recursive-descent parser for the formula (the right side of `=`), with located errors.
+//!
+//! Grammar (lowest precedence first):
+//! ```text
+//! expr    := term (('+' | '-') term)*
+//! term    := unary (('*' | '/') unary)*
+//! unary   := ('-' | '+') unary | power
+//! power   := primary ('^' unary)?          // right-associative, `2^-1` allowed
+//! primary := NUMBER | CONSTANT | NAME | NAME '[' INTEGER ']'
+//!          | FUNCTION '(' expr (',' expr)* ')' | '(' expr ')'
+//! ```
+
+use super::ast::{self, Arity, BinOp, Func, Kind, Node, FUNCTIONS};
+use super::lexer::{Tok, Token};
+use super::suggest::closest;
+use super::ExprError;
+
+/// A parsed formula and the inputs it reads.
+#[derive(Debug)]
+pub(super) struct Formula {
+    pub ast: Node,
+    /// Input names in order of first appearance.
+    pub inputs: Vec<String>,
+    /// Column of each input's first appearance.
+    pub input_cols: Vec<usize>,
+}
+
+/// Parses the formula starting at `tokens[start]` (not `End`) through the final `End`.
+pub(super) fn parse_formula(
+    text: &str,
+    tokens: Vec<Token>,
+    start: usize,
+) -> Result<Formula, ExprError> {
+    let mut p = Parser {
+        text,
+        tokens,
+        pos: start,
+        inputs: Vec::new(),
+        input_cols: Vec::new(),
+    };
+    let ast = p.expr()?;
+    let t = p.peek();
+    if t.tok != Tok::End {
+        let message = format!(
+            "unexpected {} after a complete expression{}",
+            t.describe(),
+            p.operator_hint()
+        );
+        return Err(p.err(message, t.col));
+    }
+    Ok(Formula {
+        ast,
+        inputs: p.inputs,
+        input_cols: p.input_cols,
+    })
+}
+
+struct Parser<'a> {
+    text: &'a str,
+    tokens: Vec<Token>,
+    pos: usize,
+    inputs: Vec<String>,
+    input_cols: Vec<usize>,
+}
+
+impl Parser<'_> {
+    fn err(&self, message: impl Into<String>, col: usize) -> ExprError {
+        ExprError::new(message, col, self.text)
+    }
+
+    fn peek(&self) -> &Token {
+        &self.tokens[self.pos]
+    }
+
+    /// Consumes and returns the current token (the final `End` is never passed).
+    fn next(&mut self) -> Token {
+        let t = self.tokens[self.pos].clone();
+        if self.pos + 1 < self.tokens.len() {
+            self.pos += 1;
+        }
+        t
+    }
+
+    /// " (missing operator?)" when the current token could start an operand.
+    fn operator_hint(&self) -> String {
+        let t = self.peek();
+        let prev = &self.tokens[self.pos.saturating_sub(1)];
+        match (&prev.tok, &t.tok) {
+            (Tok::Num { .. }, Tok::Ident(name)) => format!(
+                " (missing operator? for a product write `{}*{name}`)",
+                prev.lexeme
+            ),
+            (_, Tok::Num { .. } | Tok::Ident(_) | Tok::LParen) => {
+                " (missing operator?)".to_string()
+            }
+            _ => String::new(),
+        }
+    }
+
+    fn expr(&mut self) -> Result<Node, ExprError> {
+        let mut lhs = self.term()?;
+        loop {
+            let op = match self.peek().tok {
+                Tok::Plus => BinOp::Add,
+                Tok::Minus => BinOp::Sub,
+                _ => return Ok(lhs),
+            };
+            let col = self.next().col;
+            let rhs = self.term()?;
+            lhs = binary(op, lhs, rhs, col);
+        }
+    }
+
+    fn term(&mut self) -> Result<Node, ExprError> {
+        let mut lhs = self.unary()?;
+        loop {
+            let op = match self.peek().tok {
+                Tok::Star => BinOp::Mul,
+                Tok::Slash => BinOp::Div,
+                _ => return Ok(lhs),
+            };
+            let col = self.next().col;
+            let rhs = self.unary()?;
+            lhs = binary(op, lhs, rhs, col);
+        }
+    }
+
+    fn unary(&mut self) -> Result<Node, ExprError> {
+        match self.peek().tok {
+            Tok::Minus => {
+                let col = self.next().col;
+                let operand = self.unary()?;
+                Ok(Node {
+                    kind: Kind::Neg(Box::new(operand)),
+                    col,
+                })
+            }
+            Tok::Plus => {
+                self.next();
+                self.unary()
+            }
+            _ => self.power(),
+        }
+    }
+
+    fn power(&mut self) -> Result<Node, ExprError> {
+        let base = self.primary()?;
+        if self.peek().tok == Tok::LBracket {
+            return Err(self.err(
+                "only an input can be indexed, as in `z[1]`",
+                self.peek().col,
+            ));
+        }
+        if self.peek().tok != Tok::Pow {
+            return Ok(base);
+        }
+        let col = self.next().col;
+        let exponent = self.unary()?;
+        Ok(binary(BinOp::Pow, base, exponent, col))
+    }
+
+    fn primary(&mut self) -> Result<Node, ExprError> {
+        let t = self.peek().clone();
+        match &t.tok {
+            Tok::Num { value, .. } => {
+                self.next();
+                Ok(Node {
+                    kind: Kind::Num(*value),
+                    col: t.col,
+                })
+            }
+            Tok::Ident(name) => {
+                self.next();
+                self.name(name, t.col)
+            }
+            Tok::LParen => {
+                self.next();
+                let inner = self.expr()?;
+                let close = self.peek();
+                if close.tok != Tok::RParen {
+                    let message = format!(
+                        "expected `)` to close the `(` at column {}, found {}{}",
+                        t.col,
+                        close.describe(),
+                        self.operator_hint()
+                    );
+                    return Err(self.err(message, close.col));
+                }
+                self.next();
+                Ok(inner)
+            }
+            _ => {
+                let prev = &self.tokens[self.pos.saturating_sub(1)];
+                let message = format!(
+                    "expected a value after `{}`, found {}",
+                    prev.lexeme,
+                    t.describe()
+                );
+                let col = if t.tok == Tok::End { prev.col } else { t.col };
+                Err(self.err(message, col))
+            }
+        }
+    }
+
+    /// A name just consumed at `col`: a call, a constant, an input or an indexed input.
+    fn name(&mut self, name: &str, col: usize) -> Result<Node, ExprError> {
+        if self.peek().tok == Tok::LParen {
+            return self.call(name, col);
+        }
+        if let Some(value) = ast::constant(name) {
+            return Ok(Node {
+                kind: Kind::Num(value),
+                col,
+            });
+        }
+        if let Some(f) = Func::lookup(name) {
+            let message = format!("`{name}` is a function; call it as `{}`", f.signature());
+            return Err(self.err(message, col));
+        }
+        let input = match self.inputs.iter().position(|n| n == name) {
+            Some(k) => k,
+            None => {
+                self.inputs.push(name.to_string());
+                self.input_cols.push(col);
+                self.inputs.len() - 1
+            }
+        };
+        if self.peek().tok != Tok::LBracket {
+            return Ok(Node {
+                kind: Kind::Input(input),
+                col,
+            });
+        }
+        self.next();
+        let t = self.next();
+        let index = match t.tok {
+            Tok::Num { integer: true, .. } => t.lexeme.parse::<usize>().ok(),
+            _ => None,
+        };
+        let Some(index) = index else {
+            let message = format!(
+                "an index must be a non-negative integer literal, as in `{name}[1]`, found {}",
+                t.describe()
+            );
+            return Err(self.err(message, t.col));
+        };
+        let close = self.next();
+        if close.tok != Tok::RBracket {
+            let message = format!("expected `]` after the index, found {}", close.describe());
+            return Err(self.err(message, close.col));
+        }
+        Ok(Node {
+            kind: Kind::Index { input, index },
+            col,
+        })
+    }
+
+    /// A call of `name` (at `col`); the current token is its `(`.
+    fn call(&mut self, name: &str, col: usize) -> Result<Node, ExprError> {
+        let Some(func) = Func::lookup(name) else {
+            return Err(self.err(unknown_function(name), col));
+        };
+        self.next();
+        let mut args = Vec::new();
+        if self.peek().tok == Tok::RParen {
+            self.next();
+        } else {
+            loop {
+                args.push(self.expr()?);
+                let t = self.next();
+                match t.tok {
+                    Tok::Comma => {}
+                    Tok::RParen => break,
+                    _ => {
+                        let message = format!(
+                            "expected `,` or `)` in the arguments of `{name}`, found {}",
+                            t.describe()
+                        );
+                        return Err(self.err(message, t.col));
+                    }
+                }
+            }
+        }
+        let (ok, wanted) = match func.arity() {
+            Arity::Exactly(n) => (args.len() == n, plural(n)),
+            Arity::AtLeast(n) => (args.len() >= n, format!("{n} or more arguments")),
+        };
+        if !ok {
+            let message = format!(
+                "`{name}` takes {wanted}, as in `{}`, but got {}",
+                func.signature(),
+                args.len()
+            );
+            return Err(self.err(message, col));
+        }
+        Ok(Node {
+            kind: Kind::Call { func, args },
+            col,
+        })
+    }
+}
+
+fn binary(op: BinOp, lhs: Node, rhs: Node, col: usize) -> Node {
+    Node {
+        kind: Kind::Binary {
+            op,
+            lhs: Box::new(lhs),
+            rhs: Box::new(rhs),
+        },
+        col,
+    }
+}
+
+fn plural(n: usize) -> String {
+    if n == 1 {
+        "1 argument".to_string()
+    } else {
+        format!("{n} arguments")
+    }
+}
+
+fn unknown_function(name: &str) -> String {
+    if ast::constant(name).is_some() {
+        return format!("`{name}` is a constant, not a function (for a product write `{name}*(...)`)");
+    }
+    let names = FUNCTIONS.iter().map(|&(n, _)| n);
+    match closest(name, names.clone()) {
+        Some(best) => format!("unknown function `{name}` (did you mean `{best}`?)"),
+        None => format!(
+            "unknown function `{name}` (the functions are {}; for a product write `{name}*(...)`)",
+            names.collect::<Vec<_>>().join(", ")
+        ),
+    }
+}
+

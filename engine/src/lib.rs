@@ -1,0 +1,21 @@
+//! # solstice-engine
+//!
+//! The framework of Solstice, a declarative MDO engine: components written once over a generic
+//! scalar with AD partials, units, a model graph with coupled blocks and their solvers, exact
+//! total derivatives, optimizers behind one NLP interface, and drivers that decide who owns the
+//! coupling. It knows no physics: disciplines live in `solstice-components`.
+#![warn(missing_docs)]
+
+pub mod component;
+pub mod error;
+pub mod nlp;
+pub mod scalar;
+
+/// The curated surface for component authors.
+pub mod prelude {
+    pub use crate::component::{
+        AutoDiff, ComputeError, Discipline, ExplicitComponent, ImplicitComponent, Input, Inputs,
+        Io, Output, Outputs, Sparsity, VarSpec,
+    };
+    pub use crate::scalar::Scalar;
+}

@@ -1,0 +1,130 @@
+//! Optimizers behind the [`Nlp`](crate::nlp::Nlp) interface.
+//!
+//! An optimizer is a *step* ([`Optimizer::start`], then [`Optimizer::step`] once per major
+//! iteration), in the manner of argmin's `Solver::next_iter`. The loop, the iteration limit, the
+//! observers and the history live in one place, [`run`].
+
+mod executor;
+mod sqp;
+
+pub use executor::{run, IterationTable, Observer, SilentObserver};
+pub use sqp::{Sqp, SqpSettings};
+
+use serde::Serialize;
+
+/// How an optimization ended. Non-convergence is a status, not an error.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum Status {
+    /// First-order optimality and feasibility reached within tolerance.
+    Converged,
+    /// The iteration limit was reached first.
+    MaxIterations,
+    /// The constraints could not be satisfied (the linearization stayed infeasible).
+    Infeasible,
+    /// The optimizer could not make progress (failed evaluations, line search breakdown).
+    Failed,
+}
+
+impl Status {
+    /// The status as the report spells it.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Status::Converged => "converged",
+            Status::MaxIterations => "max_iterations",
+            Status::Infeasible => "infeasible",
+            Status::Failed => "failed",
+        }
+    }
+}
+
+/// One row of the iteration history.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct IterationRecord {
+    /// Major iteration number (0 is the starting point).
+    pub iteration: usize,
+    /// Objective value (unscaled).
+    pub objective: f64,
+    /// Largest constraint or bound violation (unscaled).
+    pub max_violation: f64,
+    /// First-order optimality measure (scaled problem), if known.
+    pub optimality: f64,
+    /// Length of the step taken to reach this point (scaled variables).
+    pub step_norm: f64,
+    /// Line-search step length.
+    pub alpha: f64,
+}
+
+/// What one major iteration concluded.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepOutcome {
+    /// The iteration moved to a new point; keep going.
+    Continue(IterationRecord),
+    /// The optimizer stopped with this status after this iteration.
+    Finished(Status, IterationRecord, String),
+}
+
+/// A point of the problem with its values.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Point {
+    /// Variables (unscaled).
+    pub x: Vec<f64>,
+    /// Objective (unscaled).
+    pub objective: f64,
+    /// Constraints (unscaled).
+    pub constraints: Vec<f64>,
+    /// Largest constraint or bound violation.
+    pub max_violation: f64,
+}
+
+/// The optimizer's answer.
+#[derive(Clone, Debug, Serialize)]
+pub struct OptimizationResult {
+    /// How it ended.
+    pub status: Status,
+    /// A human-readable reason.
+    pub message: String,
+    /// The final point (the best found if the run failed).
+    pub point: Point,
+    /// Lagrange multipliers of the constraints at the final point (sign: ∇f + Jᵀλ = 0 on active).
+    pub multipliers: Vec<f64>,
+    /// Major iterations taken.
+    pub iterations: usize,
+    /// Every iteration, starting point first.
+    pub history: Vec<IterationRecord>,
+    /// Objective evaluations requested.
+    pub function_evaluations: usize,
+    /// Gradient/Jacobian evaluations requested.
+    pub gradient_evaluations: usize,
+}
+
+/// Error that stops an optimizer before it can take its first step.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum OptimizerError {
+    /// The starting point could not be evaluated.
+    #[error("the starting point could not be evaluated: {0}")]
+    StartFailed(#[from] crate::error::EvalError),
+    /// The problem is not one this optimizer handles.
+    #[error("{0}")]
+    Unsupported(String),
+}
+
+/// An optimization algorithm as a step; the loop belongs to [`run`].
+pub trait Optimizer {
+    /// The optimizer's name as the YAML spells it.
+    fn name(&self) -> &'static str;
+    /// Iteration limit from its settings.
+    fn max_iterations(&self) -> usize;
+    /// Evaluates the starting point and prepares the state; returns iteration 0's record.
+    fn start(&mut self, nlp: &mut dyn crate::nlp::Nlp) -> Result<IterationRecord, OptimizerError>;
+    /// Takes one major iteration.
+    fn step(&mut self, nlp: &mut dyn crate::nlp::Nlp) -> StepOutcome;
+    /// The best point found so far (feasible points first, then lowest objective).
+    fn best_point(&self) -> Point;
+    /// The current multiplier estimates of the constraints.
+    fn multipliers(&self) -> Vec<f64>;
+    /// (function evaluations, gradient evaluations) so far.
+    fn evaluation_counts(&self) -> (usize, usize);
+}
