@@ -7,9 +7,18 @@
 #![warn(missing_docs)]
 
 pub mod component;
+pub mod coupling;
 pub mod error;
+pub mod expr;
+pub mod linalg;
+pub mod model;
 pub mod nlp;
+pub mod optimize;
+pub mod registry;
 pub mod scalar;
+pub mod spec;
+pub mod units;
+pub mod yaml;
 
 /// The curated surface for component authors.
 pub mod prelude {
@@ -17,5 +26,6 @@ pub mod prelude {
         AutoDiff, ComputeError, Discipline, ExplicitComponent, ImplicitComponent, Input, Inputs,
         Io, Output, Outputs, Sparsity, VarSpec,
     };
+    pub use crate::registry::Registry;
     pub use crate::scalar::Scalar;
 }

@@ -4,8 +4,8 @@
 //! checked and turned into a [`Conversion`] once, at setup, as OpenMDAO does.
 //!
 //! Grammar: products with `*` or `·`, left-associative quotients with `/` (`kg/m/s` is
-//! kg·m⁻¹·s⁻¹), integer powers with `^` or `**` (`m^-2`, `s**2`, `m^(-2)`), parentheses and
-//! numeric factors (`1e3*m`); whitespace is ignored; `""`, `"1"`, `"-"` and `"unitless"` are
+//! kg·m⁻¹·s⁻¹), integer powers with `^` or `**` (`m^-2`, `s**2`), parentheses and numeric
+//! factors (`1e3*m`); whitespace is ignored; `""`, `"1"`, `"-"` and `"unitless"` are
 //! dimensionless. Names are looked up exactly first (`min`, `Pa`, `h`, `cd`, `mi`, `nmi`, `ft`),
 //! then as an SI prefix (G, M, k, c, m, u/μ, n) on an SI-named unit (`mm`, `kN`, `ms`, `MPa`).
 //! A unit with an offset (`degC`, `degF`) must stand alone. Angle is a base dimension, so `rad`
@@ -25,19 +25,11 @@ use std::fmt;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub struct Dimension(pub [i32; 8]);
 
-/// Names of the base dimensions, in the index order of [`Dimension`].
-const DIM_NAMES: [&str; 8] = [
-    "length",
-    "mass",
-    "time",
-    "current",
-    "temperature",
-    "amount",
-    "luminous_intensity",
-    "angle",
-];
-
-/// Order in which dimensions are printed (the customary M, L, T, ... order).
+/// Names of the base dimensions, in the index order of [`Dimension`], and the order in which
+/// they are printed (the customary M, L, T, ... order).
+#[rustfmt::skip]
+const DIM_NAMES: [&str; 8] =
+    ["length", "mass", "time", "current", "temperature", "amount", "luminous_intensity", "angle"];
 const DISPLAY_ORDER: [usize; 8] = [1, 0, 2, 3, 4, 5, 6, 7];
 
 impl Dimension {
@@ -50,25 +42,19 @@ impl Dimension {
 impl fmt::Display for Dimension {
     /// Writes e.g. `mass·length^2·time^-3`, or `dimensionless`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.is_dimensionless() {
-            return f.write_str("dimensionless");
+        let parts: Vec<String> = DISPLAY_ORDER
+            .iter()
+            .filter(|&&k| self.0[k] != 0)
+            .map(|&k| match self.0[k] {
+                1 => DIM_NAMES[k].to_string(),
+                e => format!("{}^{e}", DIM_NAMES[k]),
+            })
+            .collect();
+        if parts.is_empty() {
+            f.write_str("dimensionless")
+        } else {
+            f.write_str(&parts.join("·"))
         }
-        let mut first = true;
-        for &k in &DISPLAY_ORDER {
-            let e = self.0[k];
-            if e == 0 {
-                continue;
-            }
-            if !first {
-                f.write_str("·")?;
-            }
-            first = false;
-            f.write_str(DIM_NAMES[k])?;
-            if e != 1 {
-                write!(f, "^{e}")?;
-            }
-        }
-        Ok(())
     }
 }
 
@@ -210,16 +196,10 @@ const UNITS: &[(&str, Dim, f64, f64)] = &[
 ];
 
 /// SI prefixes accepted in front of the names in [`PREFIXABLE`].
+#[rustfmt::skip]
 const PREFIXES: &[(&str, f64)] = &[
-    ("G", 1e9),
-    ("M", 1e6),
-    ("k", 1e3),
-    ("c", 1e-2),
-    ("m", 1e-3),
-    ("u", 1e-6),
-    ("μ", 1e-6), // U+03BC Greek small letter mu
-    ("µ", 1e-6), // U+00B5 micro sign
-    ("n", 1e-9),
+    ("G", 1e9), ("M", 1e6), ("k", 1e3), ("c", 1e-2), ("m", 1e-3), ("n", 1e-9),
+    ("u", 1e-6), ("μ", 1e-6), ("µ", 1e-6), // ASCII u, Greek mu U+03BC, micro sign U+00B5
 ];
 
 /// SI-named units that take a prefix when the whole name is not itself a table entry.
@@ -264,7 +244,7 @@ fn distance(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
-/// Up to three known names within about one edit per three characters of `name`.
+/// Up to three known names within about one edit per three characters of `name`, best first.
 fn suggest(name: &str) -> Vec<String> {
     let len = name.chars().count();
     if len > 64 {
@@ -276,14 +256,15 @@ fn suggest(name: &str) -> Vec<String> {
     }
     names.sort();
     names.dedup();
-    let limit = 2 * (len / 3).max(1);
-    let mut scored: Vec<(usize, String)> = names
+    // Names shorter than three characters only match up to case.
+    let limit = if len < 3 { len } else { 2 * (len / 3) };
+    let mut scored: Vec<(usize, usize, String)> = names
         .into_iter()
-        .map(|n| (distance(name, &n), n))
-        .filter(|(d, _)| *d <= limit)
+        .map(|n| (distance(name, &n), n.chars().count().abs_diff(len), n))
+        .filter(|(d, _, _)| *d <= limit)
         .collect();
     scored.sort();
-    scored.into_iter().take(3).map(|(_, n)| n).collect()
+    scored.into_iter().take(3).map(|(_, _, n)| n).collect()
 }
 
 /// A token: a number, a name, or an operator `*` `/` `^` `-` `+` `(` `)` (`**` becomes `^`).
@@ -346,142 +327,95 @@ fn tokenize(text: &str) -> Result<Vec<(usize, Tok)>, UnitError> {
     Ok(out)
 }
 
-/// An intermediate parse result; `offset_name` is set for a bare offset unit.
-struct Value {
-    dim: Dim,
-    scale: f64,
-    offset: f64,
-    offset_name: Option<String>,
-}
-
 /// Maximum parenthesis nesting, so that hostile input cannot overflow the stack.
 const MAX_DEPTH: usize = 32;
 /// Maximum magnitude of an exponent.
 const MAX_EXPONENT: f64 = 1000.0;
 
-/// Recursive-descent parser over the token list.
+/// Recursive-descent parser over the token list. Values are (dimension, scale); an offset unit
+/// is remembered in `offset` and is an error once anything has been `combined` with it.
 struct Parser<'a> {
     text: &'a str,
     toks: Vec<(usize, Tok)>,
     pos: usize,
     depth: usize,
+    offset: Option<(String, f64)>,
+    combined: bool,
 }
 
 impl Parser<'_> {
     fn err(&self, message: &str) -> UnitError {
         let end = self.text.chars().count();
-        parse_error(
-            self.text,
-            self.toks.get(self.pos).map_or(end, |t| t.0),
-            message,
-        )
+        let position = self.toks.get(self.pos).map_or(end, |t| t.0);
+        parse_error(self.text, position, message)
     }
 
     fn peek(&self) -> Option<&Tok> {
         self.toks.get(self.pos).map(|t| &t.1)
     }
 
-    fn offset_error(&self, name: &str) -> UnitError {
-        UnitError::OffsetInCompound {
-            unit: self.text.to_string(),
-            name: name.to_string(),
+    /// `a + k * b`, exponent by exponent, failing on overflow.
+    fn add_scaled(&self, a: Dim, b: Dim, k: i32) -> Result<Dim, UnitError> {
+        let mut out = a;
+        for (o, b) in out.iter_mut().zip(b) {
+            let sum = b.checked_mul(k).and_then(|b| o.checked_add(b));
+            *o = sum.ok_or_else(|| self.err("exponent overflow"))?;
         }
+        Ok(out)
     }
 
     /// expr := power (('*' | '/') power)*
-    fn expr(&mut self) -> Result<Value, UnitError> {
-        let mut acc = self.power()?;
+    fn expr(&mut self) -> Result<(Dim, f64), UnitError> {
+        let (mut dim, mut scale) = self.power()?;
         loop {
             let sign = match self.peek() {
                 Some(Tok::Op('*')) => 1,
                 Some(Tok::Op('/')) => -1,
-                _ => return Ok(acc),
+                _ => return Ok((dim, scale)),
             };
             self.pos += 1;
-            let rhs = self.power()?;
-            if let Some(name) = acc.offset_name.as_ref().or(rhs.offset_name.as_ref()) {
-                return Err(self.offset_error(name));
-            }
-            for (a, b) in acc.dim.iter_mut().zip(rhs.dim) {
-                *a = b
-                    .checked_mul(sign)
-                    .and_then(|b| a.checked_add(b))
-                    .ok_or_else(|| self.err("exponent overflow"))?;
-            }
-            acc.scale = if sign > 0 {
-                acc.scale * rhs.scale
+            let (rhs_dim, rhs_scale) = self.power()?;
+            self.combined = true;
+            dim = self.add_scaled(dim, rhs_dim, sign)?;
+            scale = if sign > 0 {
+                scale * rhs_scale
             } else {
-                acc.scale / rhs.scale
+                scale / rhs_scale
             };
         }
     }
 
-    /// power := atom (('^' | '**') exponent)?
-    fn power(&mut self) -> Result<Value, UnitError> {
-        let mut base = self.atom()?;
+    /// power := atom (('^' | '**') ('-' | '+')? integer)?
+    fn power(&mut self) -> Result<(Dim, f64), UnitError> {
+        let (dim, scale) = self.atom()?;
         if self.peek() != Some(&Tok::Op('^')) {
-            return Ok(base);
+            return Ok((dim, scale));
         }
         self.pos += 1;
-        let exp = self.exponent()?;
-        if exp == 1 {
-            return Ok(base);
-        }
-        if let Some(name) = &base.offset_name {
-            return Err(self.offset_error(name));
-        }
-        for d in base.dim.iter_mut() {
-            *d = d
-                .checked_mul(exp)
-                .ok_or_else(|| self.err("exponent overflow"))?;
-        }
-        base.scale = base.scale.powi(exp);
-        Ok(base)
-    }
-
-    /// exponent := '(' exponent ')' | ('-' | '+')? integer
-    fn exponent(&mut self) -> Result<i32, UnitError> {
-        if self.peek() == Some(&Tok::Op('(')) {
-            self.pos += 1;
-            let e = self.exponent()?;
-            if self.peek() != Some(&Tok::Op(')')) {
-                return Err(self.err("expected `)` after exponent"));
-            }
-            self.pos += 1;
-            return Ok(e);
-        }
         let negative = self.peek() == Some(&Tok::Op('-'));
         if matches!(self.peek(), Some(Tok::Op('-' | '+'))) {
             self.pos += 1;
         }
-        match self.peek() {
-            Some(&Tok::Num(v)) if v.fract() == 0.0 && v <= MAX_EXPONENT => {
-                self.pos += 1;
-                // Exact: v is a whole number no larger than MAX_EXPONENT.
-                let e = v as i32;
-                Ok(if negative { -e } else { e })
-            }
-            Some(Tok::Num(_)) => Err(self.err("exponent must be an integer of at most 1000")),
-            _ => Err(self.err("expected an integer exponent")),
-        }
+        let exp = match self.peek() {
+            // Exact cast: a whole number no larger than MAX_EXPONENT.
+            Some(&Tok::Num(v)) if v.fract() == 0.0 && v <= MAX_EXPONENT => v as i32,
+            Some(Tok::Num(_)) => return Err(self.err("exponent must be an integer up to 1000")),
+            _ => return Err(self.err("expected an integer exponent")),
+        };
+        self.pos += 1;
+        let exp = if negative { -exp } else { exp };
+        self.combined |= exp != 1;
+        Ok((self.add_scaled([0; 8], dim, exp)?, scale.powi(exp)))
     }
 
     /// atom := number | name | '(' expr ')'
-    fn atom(&mut self) -> Result<Value, UnitError> {
-        let Some(tok) = self.peek().cloned() else {
-            return Err(self.err("unexpected end of unit"));
-        };
-        match tok {
-            Tok::Num(v) => {
+    fn atom(&mut self) -> Result<(Dim, f64), UnitError> {
+        match self.peek().cloned() {
+            Some(Tok::Num(v)) => {
                 self.pos += 1;
-                Ok(Value {
-                    dim: [0; 8],
-                    scale: v,
-                    offset: 0.0,
-                    offset_name: None,
-                })
+                Ok(([0; 8], v))
             }
-            Tok::Name(name) => {
+            Some(Tok::Name(name)) => {
                 let Some((dim, scale, offset)) = lookup(&name) else {
                     return Err(UnitError::Unknown {
                         unit: self.text.to_string(),
@@ -490,17 +424,16 @@ impl Parser<'_> {
                     });
                 };
                 self.pos += 1;
-                Ok(Value {
-                    dim,
-                    scale,
-                    offset,
-                    offset_name: (offset != 0.0).then_some(name),
-                })
-            }
-            Tok::Op('(') => {
-                if self.depth >= MAX_DEPTH {
-                    return Err(self.err("parentheses nested too deeply"));
+                if offset != 0.0 {
+                    self.combined |= self.offset.is_some();
+                    self.offset = Some((name, offset));
                 }
+                Ok((dim, scale))
+            }
+            Some(Tok::Op('(')) if self.depth >= MAX_DEPTH => {
+                Err(self.err("parentheses nested too deeply"))
+            }
+            Some(Tok::Op('(')) => {
                 self.pos += 1;
                 self.depth += 1;
                 let inner = self.expr()?;
@@ -511,13 +444,17 @@ impl Parser<'_> {
                 self.pos += 1;
                 Ok(inner)
             }
-            _ => Err(self.err("expected a unit name, a number or `(`")),
+            Some(_) => Err(self.err("expected a unit name, a number or `(`")),
+            None => Err(self.err("unexpected end of unit")),
         }
     }
 }
 
 impl Unit {
     /// Parses a unit string; `""`, `"1"`, `"unitless"` and `"-"` are dimensionless.
+    ///
+    /// Fails with [`UnitError::Parse`] on malformed text or a non-positive/non-finite scale,
+    /// [`UnitError::Unknown`] on an unknown name, [`UnitError::OffsetInCompound`] on `J/degC`.
     pub fn parse(text: &str) -> Result<Unit, UnitError> {
         let trimmed = text.trim();
         if trimmed.is_empty() || trimmed == "-" {
@@ -528,14 +465,24 @@ impl Unit {
             toks: tokenize(text)?,
             pos: 0,
             depth: 0,
+            offset: None,
+            combined: false,
         };
-        let value = parser.expr()?;
+        let (dim, scale) = parser.expr()?;
         match parser.peek() {
             None => {}
             Some(Tok::Op(')')) => return Err(parser.err("unmatched `)`")),
             Some(_) => return Err(parser.err("expected `*`, `/`, `^` or the end of the unit")),
         }
-        if !(value.scale.is_finite() && value.scale > 0.0) {
+        let offset = match parser.offset {
+            Some((name, _)) if parser.combined => {
+                let unit = text.to_string();
+                return Err(UnitError::OffsetInCompound { unit, name });
+            }
+            Some((_, offset)) => offset,
+            None => 0.0,
+        };
+        if !(scale.is_finite() && scale > 0.0) {
             return Err(parse_error(
                 text,
                 0,
@@ -543,9 +490,9 @@ impl Unit {
             ));
         }
         Ok(Unit {
-            dimension: Dimension(value.dim),
-            scale: value.scale,
-            offset: value.offset,
+            dimension: Dimension(dim),
+            scale,
+            offset,
         })
     }
 
@@ -574,15 +521,6 @@ impl Unit {
             factor: self.scale / target.scale,
             shift: (self.offset - target.offset) / target.scale,
         })
-    }
-}
-
-impl std::str::FromStr for Unit {
-    type Err = UnitError;
-
-    /// Same as [`Unit::parse`].
-    fn from_str(text: &str) -> Result<Unit, UnitError> {
-        Unit::parse(text)
     }
 }
 
@@ -640,75 +578,85 @@ mod tests {
     //! 9th ed. (2019), Table 8 (min, h, d, degree = π/180 rad) and §2.3.1 (T/K = t/°C + 273.15).
     use super::*;
 
-    fn assert_close(actual: f64, expected: f64) {
+    fn assert_close(actual: f64, expected: f64, what: &str) {
         let tol = 1e-12 * actual.abs().max(expected.abs());
         assert!(
             (actual - expected).abs() <= tol,
-            "{actual} != {expected} (relative tolerance 1e-12)"
+            "{what}: {actual} != {expected}"
         );
     }
 
-    fn factor(from: &str, to: &str) -> f64 {
-        let c = conversion(from, to).unwrap();
-        assert_eq!(c.shift, 0.0, "{from} -> {to} should have no shift");
-        c.factor
-    }
-
-    fn dims(text: &str) -> [i32; 8] {
+    fn dims(text: &str) -> Dim {
         Unit::parse(text).unwrap().dimension.0
     }
 
-    #[test]
-    fn imperial_length_force_pressure() {
-        assert_eq!(factor("ft", "m"), 0.3048);
-        assert_eq!(factor("inch", "m"), 0.0254);
-        assert_eq!(factor("in", "inch"), 1.0);
-        assert_close(factor("mi", "km"), 1.609344);
-        assert_close(factor("lbf", "N"), 4.448_221_615_260_5);
-        assert_close(factor("lbm", "kg"), 0.453_592_37);
-        assert_close(factor("psi", "Pa"), 6894.757293168);
-        assert_close(factor("lbf/inch^2", "psi"), 1.0);
-        assert_close(factor("atm", "kPa"), 101.325);
-    }
+    /// (from, to, factor) for scale-only units, whose shift must be exactly 0.
+    #[rustfmt::skip]
+    const FACTORS: &[(&str, &str, f64)] = &[
+        ("ft", "m", 0.3048), ("inch", "m", 0.0254), ("in", "inch", 1.0), ("mi", "km", 1.609344),
+        ("nmi", "m", 1852.0), ("lbf", "N", 4.448_221_615_260_5), ("lbm", "kg", 0.453_592_37),
+        ("psi", "Pa", 6894.757293168), ("lbf/inch^2", "psi", 1.0), ("atm", "kPa", 101.325),
+        ("bar", "Pa", 1e5), ("kW*h", "J", 3.6e6), ("W*h", "kW*h", 1e-3), ("kWh", "MJ", 3.6),
+        ("Wh", "W*h", 1.0), ("mAh", "C", 3.6), ("Ah", "A*h", 1.0), ("N*m", "J", 1.0),
+        ("V*A", "W", 1.0), ("Ohm", "V/A", 1.0), ("(kg*m)/(s^2)", "N", 1.0),
+        ("rpm", "rad/s", 2.0 * PI / 60.0), ("rev/min", "rpm", 1.0), ("deg", "rad", PI / 180.0),
+        ("rev", "deg", 360.0), ("Hz", "1/s", 1.0), ("km/h", "m/s", 1.0 / 3.6),
+        ("degR", "K", 5.0 / 9.0), ("1e3*m", "km", 1.0), ("(ft)^2", "m^2", 0.3048 * 0.3048),
+        ("L", "m^3", 1e-3), ("h", "s", 3600.0), ("d", "h", 24.0), ("t", "kg", 1e3),
+        // prefixes: exact entries win (`min` is minutes, not milli-inch)
+        ("mm", "m", 1e-3), ("kN", "N", 1e3), ("MPa", "Pa", 1e6), ("min", "s", 60.0),
+        ("ms", "s", 1e-3), ("um", "m", 1e-6), ("μm", "nm", 1e3), ("µs", "ns", 1e3),
+        ("GW", "MW", 1e3), ("kohm", "ohm", 1e3), ("mg", "kg", 1e-6), ("mmol", "mol", 1e-3),
+        ("kHz", "Hz", 1e3), ("cm", "mm", 10.0), ("mL", "L", 1e-3), ("nA", "mA", 1e-6),
+    ];
 
     #[test]
-    fn energy_and_charge() {
-        assert_close(factor("kW*h", "J"), 3.6e6);
-        assert_close(factor("W*h", "kW*h"), 1e-3);
-        assert_close(factor("kWh", "MJ"), 3.6);
-        assert_close(factor("Wh", "W*h"), 1.0);
-        assert_close(factor("mAh", "C"), 3.6);
-        assert_eq!(Unit::parse("Ah").unwrap(), Unit::parse("A*h").unwrap());
+    fn reference_factors() {
+        for &(from, to, expected) in FACTORS {
+            let c = conversion(from, to).unwrap();
+            assert_close(c.factor, expected, &format!("{from} -> {to}"));
+            assert_eq!(c.shift, 0.0, "{from} -> {to}");
+        }
+        assert_eq!(conversion("ft", "m").unwrap().factor, 0.3048);
         assert!(conversion("N*m", "J").unwrap().is_identity());
-        assert!(conversion("V*A", "W").unwrap().is_identity());
-        assert!(conversion("Ohm", "V/A").unwrap().is_identity());
+        assert_eq!(Unit::parse("Ah").unwrap(), Unit::parse("A*h").unwrap());
     }
 
     #[test]
-    fn rotation_and_angles() {
-        assert_close(factor("rpm", "rad/s"), 2.0 * PI / 60.0);
-        assert_close(factor("rev/min", "rpm"), 1.0);
-        assert_close(factor("deg", "rad"), PI / 180.0);
-        assert_close(factor("rev", "deg"), 360.0);
-        // Angle is a base dimension: no silent rad <-> 1, rad <-> m, Hz <-> rad/s.
-        assert!(conversion("rad", "").is_err());
-        assert!(conversion("rad", "m").is_err());
-        assert!(conversion("Hz", "rad/s").is_err());
-        assert_close(factor("Hz", "1/s"), 1.0);
+    fn grammar() {
+        assert_eq!(dims("m/s^2"), [1, 0, -2, 0, 0, 0, 0, 0]);
+        assert_eq!(dims("m^-2"), [-2, 0, 0, 0, 0, 0, 0, 0]);
+        assert_eq!(dims("m^+2"), dims("1/m**-2"));
+        assert_eq!(dims("s**2"), [0, 0, 2, 0, 0, 0, 0, 0]);
+        assert_eq!(dims("kg/m/s"), [-1, 1, -1, 0, 0, 0, 0, 0]);
+        assert_eq!(dims("cd"), LUMINOUS);
+        assert_eq!(dims("Pa"), PRESSURE);
+        let newton = Unit::parse("N").unwrap();
+        assert_eq!(Unit::parse("(kg*m)/(s^2)").unwrap(), newton);
+        assert_eq!(Unit::parse(" kg · m / s ^ 2 ").unwrap(), newton);
+        let left = Unit::parse("kg/m/s").unwrap();
+        assert_eq!(left, Unit::parse("kg*m^-1*s^-1").unwrap());
+        // Prefixes apply only to SI-named units.
+        assert!(Unit::parse("kft").is_err() && Unit::parse("mdegC").is_err());
     }
 
     #[test]
     fn temperatures_use_offsets() {
         let c = conversion("degC", "K").unwrap();
         assert_eq!(c.factor, 1.0);
-        assert_close(c.shift, 273.15);
-        assert_close(conversion("K", "degC").unwrap().apply(373.15), 100.0);
+        assert_close(c.shift, 273.15, "degC -> K shift");
+        assert_close(
+            conversion("K", "degC").unwrap().apply(373.15),
+            100.0,
+            "K -> degC",
+        );
         let f_to_c = conversion("degF", "degC").unwrap();
-        assert_close(f_to_c.apply(212.0), 100.0);
+        assert_close(f_to_c.apply(212.0), 100.0, "212 degF");
         assert!(f_to_c.apply(32.0).abs() < 1e-12);
-        assert_close(conversion("degC", "degF").unwrap().apply(100.0), 212.0);
-        assert_close(conversion("degF", "K").unwrap().apply(-459.67 + 1.8), 1.0);
-        assert_close(factor("degR", "K"), 5.0 / 9.0);
+        let c_to_f = conversion("degC", "degF").unwrap();
+        assert_close(c_to_f.apply(100.0), 212.0, "100 degC");
+        let f_to_k = conversion("degF", "K").unwrap();
+        assert_close(f_to_k.apply(-459.67 + 1.8), 1.0, "degF -> K");
         assert!(conversion("degC", "degC^1").unwrap().is_identity());
         assert!(conversion("(degF)", "degF").unwrap().is_identity());
     }
@@ -719,10 +667,7 @@ mod tests {
             "J/degC", "degC*m", "degF^2", "degC^-1", "2*degC", "(degC)/s",
         ] {
             let err = Unit::parse(text).unwrap_err();
-            assert!(
-                matches!(err, UnitError::OffsetInCompound { .. }),
-                "{text}: {err:?}"
-            );
+            assert!(matches!(err, UnitError::OffsetInCompound { .. }), "{text}");
         }
         let msg = Unit::parse("J/degC").unwrap_err().to_string();
         assert!(msg.contains("`degC`") && msg.contains("`J/degC`"), "{msg}");
@@ -730,69 +675,20 @@ mod tests {
     }
 
     #[test]
-    fn grammar_products_quotients_powers() {
-        assert_close(factor("km/h", "m/s"), 1.0 / 3.6);
-        assert_eq!(dims("m/s^2"), [1, 0, -2, 0, 0, 0, 0, 0]);
-        assert_eq!(dims("m^-2"), [-2, 0, 0, 0, 0, 0, 0, 0]);
-        assert_eq!(dims("m^(-2)"), dims("1/m**2"));
-        assert_eq!(dims("s**2"), [0, 0, 2, 0, 0, 0, 0, 0]);
-        assert_eq!(
-            Unit::parse("(kg*m)/(s^2)").unwrap(),
-            Unit::parse("N").unwrap()
-        );
-        assert_eq!(
-            Unit::parse("kg · m / s ^ 2").unwrap(),
-            Unit::parse("N").unwrap()
-        );
-        assert_eq!(dims("kg/m/s"), [-1, 1, -1, 0, 0, 0, 0, 0]);
-        assert_eq!(
-            Unit::parse("kg/m/s").unwrap(),
-            Unit::parse("kg*m^-1*s^-1").unwrap()
-        );
-        assert_close(factor("1e3*m", "km"), 1.0);
-        assert_close(factor("(ft)^2", "m^2"), 0.3048 * 0.3048);
-        assert_close(factor("L", "m^3"), 1e-3);
-    }
-
-    #[test]
-    fn prefix_rules() {
-        assert_close(factor("mm", "m"), 1e-3);
-        assert_close(factor("kN", "N"), 1e3);
-        assert_close(factor("MPa", "Pa"), 1e6);
-        assert_close(factor("min", "s"), 60.0); // minutes, not milli-inch
-        assert_close(factor("ms", "s"), 1e-3);
-        assert_close(factor("um", "m"), 1e-6);
-        assert_close(factor("μm", "nm"), 1e3);
-        assert_close(factor("GW", "MW"), 1e3);
-        assert_close(factor("kohm", "ohm"), 1e3);
-        assert_close(factor("mg", "kg"), 1e-6);
-        assert_close(factor("mmol", "mol"), 1e-3);
-        assert_close(factor("kHz", "Hz"), 1e3);
-        assert_close(factor("h", "s"), 3600.0);
-        assert_close(factor("d", "h"), 24.0);
-        assert_close(factor("t", "kg"), 1e3);
-        assert_close(factor("nmi", "m"), 1852.0);
-        assert_eq!(dims("cd"), [0, 0, 0, 0, 0, 0, 1, 0]);
-        assert_eq!(dims("Pa"), [-1, 1, -2, 0, 0, 0, 0, 0]);
-        // Prefixes apply only to SI-named units.
-        assert!(Unit::parse("kft").is_err());
-        assert!(Unit::parse("mdegC").is_err());
+    fn angle_is_a_base_dimension() {
+        assert!(conversion("rad", "").is_err());
+        assert!(conversion("rad", "m").is_err());
+        assert!(conversion("Hz", "rad/s").is_err());
+        assert!(conversion("rpm", "Hz").is_err());
     }
 
     #[test]
     fn dimension_strings() {
-        assert_eq!(
-            Unit::parse("m/s").unwrap().dimension_string(),
-            "length·time^-1"
-        );
-        assert_eq!(
-            Unit::parse("W").unwrap().dimension_string(),
-            "mass·length^2·time^-3"
-        );
-        assert_eq!(
-            Unit::parse("rpm").unwrap().dimension_string(),
-            "time^-1·angle"
-        );
+        let d = |text: &str| Unit::parse(text).unwrap().dimension_string();
+        assert_eq!(d("m/s"), "length·time^-1");
+        assert_eq!(d("W"), "mass·length^2·time^-3");
+        assert_eq!(d("rpm"), "time^-1·angle");
+        assert_eq!(d("mol/cd"), "amount·luminous_intensity^-1");
         assert_eq!(Unit::dimensionless().dimension_string(), "dimensionless");
     }
 
@@ -800,8 +696,7 @@ mod tests {
     fn dimensionless_spellings() {
         for text in ["", "  ", "1", "unitless", "-", "m/m"] {
             let u = Unit::parse(text).unwrap();
-            assert!(u.dimension.is_dimensionless(), "{text}");
-            assert_eq!(u.scale, 1.0, "{text}");
+            assert!(u.dimension.is_dimensionless() && u.scale == 1.0, "{text}");
         }
         assert!(conversion("", "unitless").unwrap().is_identity());
     }
@@ -821,24 +716,18 @@ mod tests {
 
     #[test]
     fn unknown_units_suggest() {
-        let err = Unit::parse("kgg/m").unwrap_err();
-        assert_eq!(
-            err.to_string(),
-            "unknown unit `kgg` in `kgg/m` (did you mean `kg`?)"
-        );
-        let UnitError::Unknown { suggestions, .. } = Unit::parse("degc").unwrap_err() else {
-            panic!("expected Unknown");
+        let msg = Unit::parse("kgg/m").unwrap_err().to_string();
+        assert_eq!(msg, "unknown unit `kgg` in `kgg/m` (did you mean `kg`?)");
+        let suggestions = |text: &str| match Unit::parse(text) {
+            Err(UnitError::Unknown { suggestions, .. }) => suggestions,
+            other => panic!("{text}: {other:?}"),
         };
-        assert_eq!(suggestions.first().map(String::as_str), Some("degC"));
-        assert!(suggestions.len() <= 3);
-        let UnitError::Unknown { suggestions, .. } = Unit::parse("xyzzyq").unwrap_err() else {
-            panic!("expected Unknown");
-        };
-        assert!(suggestions.is_empty());
-        assert_eq!(
-            Unit::parse("xyzzyq").unwrap_err().to_string(),
-            "unknown unit `xyzzyq` in `xyzzyq`"
-        );
+        let temp = suggestions("degc");
+        assert!(temp.len() <= 3 && temp[0] == "degC", "{temp:?}");
+        assert_eq!(suggestions("KG")[0], "kg");
+        assert!(suggestions("xyzzyq").is_empty() && suggestions("μ").is_empty());
+        let msg = Unit::parse("xyzzyq").unwrap_err().to_string();
+        assert_eq!(msg, "unknown unit `xyzzyq` in `xyzzyq`");
     }
 
     #[test]
@@ -849,15 +738,7 @@ mod tests {
             "", "*", "/", "^", "m^", "m^x", "((m", "m)", "kg//m", "1e400*m", "m^2.5", "m^-", "()",
             "m^99999", ")(", "**", "m***2", "0*m", "1e-400*m", "kg m", "2m", ".", "1.2",
         ];
-        garbage.extend([
-            "1.2.3",
-            "m^(2",
-            "é",
-            "m#",
-            "μ",
-            nested.as_str(),
-            overflow.as_str(),
-        ]);
+        garbage.extend(["1.2.3", "m^(2", "é", "m#", "μ", &nested, &overflow]);
         for text in garbage {
             let _ = Unit::parse(text);
             let _ = conversion(text, "m");
@@ -865,25 +746,23 @@ mod tests {
         for bad in [
             "*", "m^", "m^x", "((m", "m)", "kg//m", "1e400*m", "0*m", "kg m",
         ] {
-            assert!(
-                matches!(Unit::parse(bad), Err(UnitError::Parse { .. })),
-                "{bad}"
-            );
+            let parsed = Unit::parse(bad);
+            assert!(matches!(parsed, Err(UnitError::Parse { .. })), "{bad}");
         }
         let deep = "(".repeat(10_000) + "m" + &")".repeat(10_000);
         assert!(Unit::parse(&deep).is_err());
-        let long = "m*".repeat(5000) + "m";
-        assert_eq!(dims(&long)[0], 5001);
+        assert_eq!(dims(&("m*".repeat(5000) + "m"))[0], 5001);
     }
 
     #[test]
     fn conversion_basics() {
         let id = Conversion::identity();
-        assert!(id.is_identity());
-        assert_eq!(id.apply(2.5), 2.5);
+        assert!(id.is_identity() && id.apply(2.5) == 2.5);
         assert!(!conversion("ft", "m").unwrap().is_identity());
         assert!(!conversion("degC", "K").unwrap().is_identity());
-        let u: Unit = "kN".parse().unwrap();
-        assert_eq!(u.scale, 1e3);
+        let kn = Unit::parse("kN").unwrap();
+        let conv = kn.conversion_to(&Unit::parse("N").unwrap()).unwrap();
+        assert_eq!(conv.factor, 1e3);
+        assert!(kn.conversion_to(&Unit::parse("m").unwrap()).is_none());
     }
 }

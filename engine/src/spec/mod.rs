@@ -1,0 +1,183 @@
+//! The problem file's types, as serde structs. `schemas/problem.schema.json` is generated from
+//! them (see [`problem_schema`]).
+//!
+//! Maps keep the YAML's order ([`IndexMap`]), so tables and reports list things as written.
+
+mod coupling;
+mod driver;
+mod values;
+
+pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
+pub use driver::{DriverSpec, OptimizerSpec, TotalsMode};
+pub use values::{ValueSpec, Values};
+
+use indexmap::IndexMap;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// A whole problem file.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ProblemSpec {
+    /// Problem name, used in reports.
+    pub name: String,
+    /// What the problem is, in a sentence or two.
+    #[serde(default)]
+    pub description: String,
+    /// The components, in execution-preference order.
+    pub components: Vec<ComponentSpec>,
+    /// Explicit connections from outputs to inputs (besides promotions).
+    #[serde(default)]
+    pub connections: Vec<ConnectionSpec>,
+    /// Values of independent variables (inputs no output feeds), by promoted or full name.
+    #[serde(default)]
+    pub inputs: IndexMap<String, ValueSpec>,
+    /// Coupling solvers of coupled blocks.
+    #[serde(default)]
+    pub coupling: CouplingSpec,
+    /// Design variables, by promoted or full name.
+    #[serde(default)]
+    pub design_variables: IndexMap<String, DesignVariableSpec>,
+    /// The objective (minimized).
+    #[serde(default)]
+    pub objective: Option<ObjectiveSpec>,
+    /// Constraints, by promoted or full name of the constrained variable.
+    #[serde(default)]
+    pub constraints: IndexMap<String, ConstraintSpec>,
+    /// The coupling strategy.
+    #[serde(default)]
+    pub driver: DriverSpec,
+    /// The optimizer, for drivers that optimize.
+    #[serde(default)]
+    pub optimizer: OptimizerSpec,
+    /// Extra variables to record in the report.
+    #[serde(default)]
+    pub outputs: Vec<String>,
+}
+
+/// One component: a registered type with its options.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ComponentSpec {
+    /// Unique name; variables are addressed as `name.variable`.
+    pub name: String,
+    /// Registered type, e.g. `sellar.discipline1` or `expr`.
+    #[serde(rename = "type")]
+    pub kind: String,
+    /// Options of the type (see `solstice components`).
+    #[serde(default)]
+    pub options: serde_json::Value,
+    /// Variables to promote to the model level: names, or `"*"` for all.
+    #[serde(default)]
+    pub promotes: Vec<String>,
+}
+
+/// A connection from an output to an input.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ConnectionSpec {
+    /// The source output (promoted or `component.variable`).
+    pub from: String,
+    /// The target input (promoted or `component.variable`).
+    pub to: String,
+}
+
+/// A design variable.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DesignVariableSpec {
+    /// Lower bound (one value for all elements, or one per element).
+    #[serde(default)]
+    pub lower: Option<Values>,
+    /// Upper bound.
+    #[serde(default)]
+    pub upper: Option<Values>,
+    /// Starting value; otherwise the `inputs:` value or the component default.
+    #[serde(default)]
+    pub initial: Option<Values>,
+    /// Units the bounds and initial value are written in; default the variable's own.
+    #[serde(default)]
+    pub units: Option<String>,
+    /// Scaling multiplier, as OpenMDAO's `scaler` (scaled = (value + adder) · scaler).
+    #[serde(default)]
+    pub scaler: Option<Values>,
+    /// Scaling offset, as OpenMDAO's `adder`.
+    #[serde(default)]
+    pub adder: Option<Values>,
+    /// Reference value that scales to 1 (OpenMDAO's `ref`), with `ref0` scaling to 0.
+    #[serde(default, rename = "ref")]
+    pub reference: Option<Values>,
+    /// Reference value that scales to 0.
+    #[serde(default)]
+    pub ref0: Option<Values>,
+}
+
+/// The objective.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(untagged)]
+pub enum ObjectiveSpec {
+    /// Just the variable's name.
+    Name(String),
+    /// The variable with options.
+    Full(ObjectiveOptions),
+}
+
+/// The objective with options.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectiveOptions {
+    /// Promoted or full name of a scalar variable (or `name[i]` for one element).
+    pub name: String,
+    /// Scaling multiplier.
+    #[serde(default)]
+    pub scaler: Option<f64>,
+    /// Reference value that scales to 1.
+    #[serde(default, rename = "ref")]
+    pub reference: Option<f64>,
+    /// Maximize instead of minimize.
+    #[serde(default)]
+    pub maximize: bool,
+}
+
+impl ObjectiveSpec {
+    /// The objective's options, whichever form was written.
+    pub fn options(&self) -> ObjectiveOptions {
+        match self {
+            ObjectiveSpec::Name(n) => ObjectiveOptions {
+                name: n.clone(),
+                ..Default::default()
+            },
+            ObjectiveSpec::Full(o) => o.clone(),
+        }
+    }
+}
+
+/// A constraint on a variable: `lower ≤ value ≤ upper`, or `value = equals`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ConstraintSpec {
+    /// Lower bound.
+    #[serde(default)]
+    pub lower: Option<Values>,
+    /// Upper bound.
+    #[serde(default)]
+    pub upper: Option<Values>,
+    /// Equality target.
+    #[serde(default)]
+    pub equals: Option<Values>,
+    /// Units the bounds are written in; default the variable's own.
+    #[serde(default)]
+    pub units: Option<String>,
+    /// Scaling multiplier.
+    #[serde(default)]
+    pub scaler: Option<Values>,
+    /// Reference value that scales to 1.
+    #[serde(default, rename = "ref")]
+    pub reference: Option<Values>,
+}
+
+/// The JSON Schema of the problem format.
+pub fn problem_schema() -> serde_json::Value {
+    let schema = schemars::schema_for!(ProblemSpec);
+    serde_json::to_value(schema).unwrap_or(serde_json::Value::Null)
+}
