@@ -1,1 +1,36 @@
-pub fn x(){}
+//! # solstice-components
+//!
+//! Disciplines and test problems for Solstice, one per file, each registered under its YAML
+//! `type:` name by [`register_all`].
+#![warn(missing_docs)]
+
+pub mod expr;
+pub mod sellar;
+
+use solstice_engine::registry::Registry;
+
+/// Registers every component type of this crate.
+pub fn register_all(registry: &mut Registry) {
+    registry.register_explicit(
+        "expr",
+        "outputs computed from formulas over the inputs (like OpenMDAO's ExecComp)",
+        expr::ExprComponent::new,
+    );
+    registry.register_explicit(
+        "sellar.discipline1",
+        "Sellar discipline 1: y1 = z1² + z2 + x − 0.2·y2",
+        sellar::Discipline1::new,
+    );
+    registry.register_explicit(
+        "sellar.discipline2",
+        "Sellar discipline 2: y2 = √|y1| + z1 + z2",
+        sellar::Discipline2::new,
+    );
+}
+
+/// A registry with every component type of this crate.
+pub fn registry() -> Registry {
+    let mut r = Registry::new();
+    register_all(&mut r);
+    r
+}

@@ -6,8 +6,10 @@
 //! coupling. It knows no physics: disciplines live in `solstice-components`.
 #![warn(missing_docs)]
 
+pub mod check;
 pub mod component;
 pub mod coupling;
+pub mod driver;
 pub mod error;
 pub mod expr;
 pub mod linalg;
@@ -17,6 +19,7 @@ pub mod optimize;
 pub mod registry;
 pub mod scalar;
 pub mod spec;
+pub mod totals;
 pub mod units;
 pub mod yaml;
 

@@ -103,6 +103,12 @@ impl VarSpec {
         }
     }
 
+    /// Replaces the default values (one per element, row-major).
+    pub fn with_default(mut self, values: &[f64]) -> Self {
+        self.default = values.to_vec();
+        self
+    }
+
     /// Sets the units (see [`crate::units`]).
     pub fn units(mut self, units: &str) -> Self {
         self.units = if units.trim().is_empty() {

@@ -106,7 +106,8 @@ pub(super) const FUNCTIONS: [(&str, Func); 18] = [
 ];
 
 /// The named constants.
-pub(super) const CONSTANTS: [(&str, f64); 2] = [("pi", std::f64::consts::PI), ("e", std::f64::consts::E)];
+pub(super) const CONSTANTS: [(&str, f64); 2] =
+    [("pi", std::f64::consts::PI), ("e", std::f64::consts::E)];
 
 impl Func {
     /// The function called `name`, if any.

@@ -6,7 +6,10 @@ use super::ExprError;
 #[derive(Debug, Clone, PartialEq)]
 pub(super) enum Tok {
     /// A number; `integer` when written with digits only (usable as an index).
-    Num { value: f64, integer: bool },
+    Num {
+        value: f64,
+        integer: bool,
+    },
     Ident(String),
     Plus,
     Minus,
@@ -227,6 +230,9 @@ mod tests {
         let err = tokenize("y = 2e + x").unwrap_err();
         assert!(err.message.contains("malformed number `2e`"), "{err}");
         assert_eq!(err.column, 5);
-        assert!(tokenize("y = 1e999").unwrap_err().message.contains("out of range"));
+        assert!(tokenize("y = 1e999")
+            .unwrap_err()
+            .message
+            .contains("out of range"));
     }
 }

@@ -2,9 +2,8 @@
 //!
 //! An [`Expression`] is an assignment `output = formula` over named inputs. It is parsed once
 //! (with precise, column-accurate [`ExprError`]s), compiled to a small postfix program, and then
-//! evaluated generically over any [`Scalar`](crate::scalar::Scalar): `f64` for values, num-dual
-//! types for derivatives. Evaluation is elementwise over vector inputs, and inputs of length 1
-//! broadcast.
+//! evaluated generically over any [`Scalar`]: `f64` for values, num-dual types for derivatives.
+//! Evaluation is elementwise over vector inputs, and inputs of length 1 broadcast.
 //!
 //! Syntax: numbers (`3`, `0.2`, `1e-3`), input names, `+ - * /`, power `^` or `**`
 //! (right-associative and binding tighter than unary minus, so `-x^2` is `-(x^2)`), parentheses,
@@ -16,6 +15,7 @@
 //! obj = x**2 + z[1] + y1 + exp(-y2)
 //! ```
 
+mod assign;
 mod ast;
 mod compile;
 mod eval;
@@ -64,7 +64,7 @@ pub struct Expression {
 impl Expression {
     /// Parses `name = formula` (exactly one `=`; the left side one identifier).
     pub fn parse(text: &str) -> Result<Expression, ExprError> {
-        let parsed = parser::parse(text)?;
+        let parsed = assign::parse(text)?;
         let code = compile::compile(&parsed.ast);
         Ok(Expression {
             text: text.to_string(),

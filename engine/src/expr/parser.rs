@@ -37,6 +37,8 @@ pub(super) fn parse_formula(
         pos: start,
         inputs: Vec::new(),
         input_cols: Vec::new(),
+        nesting: 0,
+        depth: 0,
     };
     let ast = p.expr()?;
     let t = p.peek();
@@ -61,7 +63,16 @@ struct Parser<'a> {
     pos: usize,
     inputs: Vec<String>,
     input_cols: Vec<usize>,
+    /// Current recursion of `unary` (every recursive path of the parser passes through it).
+    nesting: usize,
+    /// Depth of the syntax tree being built (nesting plus left-associative chains).
+    depth: usize,
 }
+
+/// The deepest parser recursion accepted (keeps the parser far from stack overflow).
+const MAX_NESTING: usize = 200;
+/// The deepest syntax tree accepted (keeps the recursive passes far from stack overflow).
+const MAX_DEPTH: usize = 1000;
 
 impl Parser<'_> {
     fn err(&self, message: impl Into<String>, col: usize) -> ExprError {
@@ -98,34 +109,56 @@ impl Parser<'_> {
     }
 
     fn expr(&mut self) -> Result<Node, ExprError> {
-        let mut lhs = self.term()?;
-        loop {
-            let op = match self.peek().tok {
-                Tok::Plus => BinOp::Add,
-                Tok::Minus => BinOp::Sub,
-                _ => return Ok(lhs),
-            };
-            let col = self.next().col;
-            let rhs = self.term()?;
-            lhs = binary(op, lhs, rhs, col);
-        }
+        self.chain(Self::term, |t| match t {
+            Tok::Plus => Some(BinOp::Add),
+            Tok::Minus => Some(BinOp::Sub),
+            _ => None,
+        })
     }
 
     fn term(&mut self) -> Result<Node, ExprError> {
-        let mut lhs = self.unary()?;
-        loop {
-            let op = match self.peek().tok {
-                Tok::Star => BinOp::Mul,
-                Tok::Slash => BinOp::Div,
-                _ => return Ok(lhs),
-            };
+        self.chain(Self::unary, |t| match t {
+            Tok::Star => Some(BinOp::Mul),
+            Tok::Slash => Some(BinOp::Div),
+            _ => None,
+        })
+    }
+
+    /// A left-associative chain `operand (op operand)*`; each operator deepens the tree.
+    fn chain(
+        &mut self,
+        operand: fn(&mut Self) -> Result<Node, ExprError>,
+        op_of: fn(&Tok) -> Option<BinOp>,
+    ) -> Result<Node, ExprError> {
+        let outer_depth = self.depth;
+        let mut lhs = operand(self)?;
+        while let Some(op) = op_of(&self.peek().tok) {
             let col = self.next().col;
-            let rhs = self.unary()?;
+            self.depth += 1;
+            let rhs = operand(self)?;
             lhs = binary(op, lhs, rhs, col);
         }
+        self.depth = outer_depth;
+        Ok(lhs)
     }
 
     fn unary(&mut self) -> Result<Node, ExprError> {
+        let message = if self.nesting >= MAX_NESTING {
+            format!("the formula is nested too deeply (over {MAX_NESTING} levels)")
+        } else if self.depth >= MAX_DEPTH {
+            format!("the formula is too long (its syntax tree is over {MAX_DEPTH} levels deep)")
+        } else {
+            self.nesting += 1;
+            self.depth += 1;
+            let node = self.unary_inner();
+            self.nesting -= 1;
+            self.depth -= 1;
+            return node;
+        };
+        Err(self.err(message, self.peek().col))
+    }
+
+    fn unary_inner(&mut self) -> Result<Node, ExprError> {
         match self.peek().tok {
             Tok::Minus => {
                 let col = self.next().col;
@@ -321,7 +354,9 @@ fn plural(n: usize) -> String {
 
 fn unknown_function(name: &str) -> String {
     if ast::constant(name).is_some() {
-        return format!("`{name}` is a constant, not a function (for a product write `{name}*(...)`)");
+        return format!(
+            "`{name}` is a constant, not a function (for a product write `{name}*(...)`)"
+        );
     }
     let names = FUNCTIONS.iter().map(|&(n, _)| n);
     match closest(name, names.clone()) {
@@ -332,4 +367,3 @@ fn unknown_function(name: &str) -> String {
         ),
     }
 }
-

@@ -1,28 +1,39 @@
 //! "Did you mean" hints: the closest known name by edit distance.
 
-/// Edit (Levenshtein) distance between `a` and `b`, ignoring ASCII case differences.
+/// Edit distance between `a` and `b` (insertions, deletions, substitutions and swaps of two
+/// adjacent characters each count one), ignoring ASCII case differences.
 pub(super) fn distance(a: &str, b: &str) -> usize {
     let a: Vec<char> = a.chars().map(|c| c.to_ascii_lowercase()).collect();
     let b: Vec<char> = b.chars().map(|c| c.to_ascii_lowercase()).collect();
-    // prev[j] = distance between a[..i] and b[..j], for the previous row i.
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, &ca) in a.iter().enumerate() {
-        let mut row = Vec::with_capacity(b.len() + 1);
-        row.push(i + 1);
-        for (j, &cb) in b.iter().enumerate() {
-            let substitute = prev[j] + usize::from(ca != cb);
-            let delete = prev[j + 1] + 1;
-            let insert = row[j] + 1;
-            row.push(substitute.min(delete).min(insert));
-        }
-        prev = row;
+    // d[i][j] = distance between a[..i] and b[..j].
+    let mut d = vec![vec![0; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
     }
-    prev[b.len()]
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut best = (d[i - 1][j] + 1)
+                .min(d[i][j - 1] + 1)
+                .min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                best = best.min(d[i - 2][j - 2] + 1);
+            }
+            d[i][j] = best;
+        }
+    }
+    d[a.len()][b.len()]
 }
 
 /// The candidate closest to `name`, if it is close enough to be a plausible typo: at most one
 /// edit for names of up to four characters, two for longer ones. Ties go to the first candidate.
-pub(super) fn closest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+pub(super) fn closest<'a>(
+    name: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<&'a str> {
     let limit = if name.chars().count() <= 4 { 1 } else { 2 };
     let mut best: Option<(usize, &str)> = None;
     for c in candidates {
@@ -44,7 +55,8 @@ mod tests {
         assert_eq!(distance("kitten", "sitting"), 3);
         assert_eq!(distance("", "abc"), 3);
         assert_eq!(distance("Exp", "exp"), 0);
-        assert_eq!(distance("atna", "atan"), 2);
+        assert_eq!(distance("atna", "atan"), 1);
+        assert_eq!(distance("atna2", "atan"), 2);
     }
 
     #[test]
@@ -55,5 +67,6 @@ mod tests {
         assert_eq!(closest("log1", names), Some("log10"));
         assert_eq!(closest("sinhh", names), Some("sinh"));
         assert_eq!(closest("foo", names), None);
+        assert_eq!(closest("atna2", ["atan", "atan2"]), Some("atan2"));
     }
 }

@@ -1,0 +1,101 @@
+//! Drivers: who owns the coupling, and the loop around the model.
+//!
+//! A [`Problem`] is a loaded spec with its built model; [`Problem::run`] hands it to the driver
+//! the YAML names (`driver.type`) and returns a [`Report`] whatever the outcome: a run that does
+//! not converge or whose evaluations break still reports its status and best point.
+
+mod analysis;
+mod mdf;
+mod report;
+mod targets;
+
+pub use mdf::MdfProblem;
+pub use report::{ConstraintReport, Counts, ObjectiveReport, Report};
+pub use targets::{ConstraintTarget, DesignTarget, ObjectiveTarget, Targets};
+
+use crate::error::SetupError;
+use crate::model::{build_model, Model};
+use crate::registry::Registry;
+use crate::spec::{DriverSpec, ProblemSpec};
+use crate::yaml::{load_problem, parse_problem, SourceMap};
+
+/// A problem ready to run.
+#[derive(Debug)]
+pub struct Problem {
+    /// The spec as loaded (overrides applied).
+    pub spec: ProblemSpec,
+    /// Where each key was written.
+    pub source: SourceMap,
+    /// The built model.
+    pub model: Model,
+    /// Design variables, objective and constraints, resolved.
+    pub targets: Targets,
+}
+
+/// Options of a run.
+#[derive(Clone, Debug, Default)]
+pub struct RunOptions {
+    /// Print progress (iteration tables) to stdout.
+    pub verbose: bool,
+}
+
+impl Problem {
+    /// Loads a file, applies `--set` overrides, and builds the model.
+    pub fn load(file: &str, overrides: &[String], registry: &Registry) -> Result<Self, SetupError> {
+        let loaded = load_problem(file, overrides)?;
+        Self::from_spec(loaded.spec, loaded.source, registry)
+    }
+
+    /// Builds from YAML text (named `file` in messages).
+    pub fn from_text(
+        file: &str,
+        text: &str,
+        overrides: &[String],
+        registry: &Registry,
+    ) -> Result<Self, SetupError> {
+        let loaded = parse_problem(file, text, overrides)?;
+        Self::from_spec(loaded.spec, loaded.source, registry)
+    }
+
+    /// Builds from a spec.
+    pub fn from_spec(
+        spec: ProblemSpec,
+        source: SourceMap,
+        registry: &Registry,
+    ) -> Result<Self, SetupError> {
+        let model = build_model(&spec, registry, &source)?;
+        let targets = Targets::resolve(&spec, &model, &source)?;
+        Ok(Self {
+            spec,
+            source,
+            model,
+            targets,
+        })
+    }
+
+    /// Runs the driver the spec names.
+    pub fn run(&mut self, options: &RunOptions) -> Report {
+        let start = std::time::Instant::now();
+        let mut report = match self.spec.driver.clone() {
+            DriverSpec::Analysis => analysis::run(self),
+            DriverSpec::Mdf { totals } => mdf::run(self, totals, options),
+        };
+        report.wall_time_s = start.elapsed().as_secs_f64();
+        report.warnings = self.model.warnings.clone();
+        let (ce, cl) = self.model.core.counts();
+        report.counts.component_evaluations = ce;
+        report.counts.component_linearizations = cl;
+        report
+    }
+
+    /// Values of every named source, promoted names first (for reports).
+    pub fn variable_values(&self) -> indexmap::IndexMap<String, Vec<f64>> {
+        self.model
+            .core
+            .sources
+            .iter()
+            .enumerate()
+            .map(|(k, s)| (s.name.clone(), self.model.core.source_values(k).to_vec()))
+            .collect()
+    }
+}

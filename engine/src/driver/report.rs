@@ -1,0 +1,72 @@
+//! `report.json`: the contract other tools read (see DESIGN.md). Names are the YAML's own.
+
+use indexmap::IndexMap;
+use serde::Serialize;
+
+/// The objective's name and value.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct ObjectiveReport {
+    /// As written in the YAML.
+    pub name: String,
+    /// Its value (unscaled, not negated for maximization).
+    pub value: f64,
+}
+
+/// One constraint's final state.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct ConstraintReport {
+    /// Values.
+    pub value: Vec<f64>,
+    /// Lower bounds (`null` for none).
+    pub lower: Vec<Option<f64>>,
+    /// Upper bounds (`null` for none).
+    pub upper: Vec<Option<f64>>,
+    /// Every element within bounds, to the optimizer's constraint tolerance.
+    pub satisfied: bool,
+}
+
+/// Evaluation counts.
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
+pub struct Counts {
+    /// Full model runs (coupling solves included).
+    pub model_evaluations: usize,
+    /// Total-derivative evaluations.
+    pub linearizations: usize,
+    /// Component evaluations, summed over components.
+    pub component_evaluations: usize,
+    /// Component linearizations, summed over components.
+    pub component_linearizations: usize,
+}
+
+/// The whole report.
+#[derive(Clone, Debug, Serialize)]
+pub struct Report {
+    /// Problem name.
+    pub problem: String,
+    /// Driver name.
+    pub driver: String,
+    /// Optimizer name (`none` for analysis).
+    pub optimizer: String,
+    /// `converged`, `max_iterations`, `infeasible` or `failed`.
+    pub status: String,
+    /// Why it ended, in words.
+    pub message: String,
+    /// The objective, if the problem has one.
+    pub objective: Option<ObjectiveReport>,
+    /// Final design-variable values.
+    pub design_variables: IndexMap<String, Vec<f64>>,
+    /// Final constraint values and bounds.
+    pub constraints: IndexMap<String, ConstraintReport>,
+    /// Driver iterations.
+    pub iterations: usize,
+    /// Evaluation counts.
+    pub counts: Counts,
+    /// Wall time of the run, seconds.
+    pub wall_time_s: f64,
+    /// Values of requested outputs (and of every promoted variable for analysis).
+    pub outputs: IndexMap<String, Vec<f64>>,
+    /// Driver- and problem-specific figures.
+    pub metrics: serde_json::Value,
+    /// Setup warnings.
+    pub warnings: Vec<String>,
+}
