@@ -5,6 +5,9 @@
 //! total derivatives, optimizers behind one NLP interface, and drivers that decide who owns the
 //! coupling. It knows no physics: disciplines live in `solstice-components`.
 #![warn(missing_docs)]
+// Setup errors carry their YAML location and context by value; they are built once, on a cold
+// path, so their size does not matter.
+#![allow(clippy::result_large_err)]
 
 pub mod check;
 pub mod component;

@@ -241,7 +241,11 @@ pub fn serde_message_to_error(path: &str, message: &str, source: &SourceMap) -> 
             if suggestions.is_empty() && !expected.is_empty() && expected.len() <= 12 {
                 suggestions = vec![format!("one of: {}", expected.join(", "))];
             }
-            let key_path = join(path, &name);
+            let key_path = if path == name || path.ends_with(&format!(".{name}")) {
+                path.to_string()
+            } else {
+                join(path, &name)
+            };
             let location = if what == "key" {
                 source.locate_key(&key_path)
             } else {
@@ -288,7 +292,9 @@ pub fn apply_override(root: &mut Value, text: &str) -> Result<String, String> {
             Value::Sequence(items) => {
                 let idx = match seg.parse::<usize>() {
                     Ok(k) if k < items.len() => k,
-                    Ok(k) => return Err(format!("`{path}` has {} items, no item {k}", items.len())),
+                    Ok(k) => {
+                        return Err(format!("`{path}` has {} items, no item {k}", items.len()))
+                    }
                     Err(_) => items
                         .iter()
                         .position(|it| it.get("name").and_then(Value::as_str) == Some(seg))
@@ -382,7 +388,10 @@ mod tests {
         apply_override(&mut v, "components.d2.options.exprs=[\"y = 2*x\"]").unwrap();
         apply_override(&mut v, "components[0].type=expr").unwrap();
         assert_eq!(v["driver"]["type"], Value::from("mdf"));
-        assert_eq!(v["components"][1]["options"]["exprs"][0], Value::from("y = 2*x"));
+        assert_eq!(
+            v["components"][1]["options"]["exprs"][0],
+            Value::from("y = 2*x")
+        );
         assert_eq!(v["components"][0]["type"], Value::from("expr"));
         let e = apply_override(&mut v, "components.d3.type=expr").unwrap_err();
         assert!(e.contains("no item named `d3`"), "{e}");

@@ -73,7 +73,8 @@ impl Assembly {
                     col_global[l.local_offset + e] = (l.global_offset + e, l.conversion.factor);
                 }
             }
-            let row_of = |r: usize| unknown_of[slot.output_offset + r].expect("member outputs are unknowns");
+            let row_of =
+                |r: usize| unknown_of[slot.output_offset + r].expect("member outputs are unknowns");
             if !implicit {
                 for r in 0..slot.output_len {
                     let u = row_of(r);

@@ -47,7 +47,10 @@ pub fn build_model(
             return Err(invalid(
                 map.locate(&format!("{here}.name")),
                 None,
-                format!("component name `{}` must be non-empty and have no `.`", c.name),
+                format!(
+                    "component name `{}` must be non-empty and have no `.`",
+                    c.name
+                ),
             ));
         }
         let discipline = registry.build(&c.kind, &c.options).map_err(|e| match e {
@@ -112,7 +115,11 @@ pub fn build_model(
         let all = c.promotes.iter().any(|p| p == "*");
         for (j, p) in c.promotes.iter().enumerate() {
             if p != "*" && io.find(p).is_none() {
-                let names = io.inputs().iter().chain(io.outputs()).map(|v| v.name.as_str());
+                let names = io
+                    .inputs()
+                    .iter()
+                    .chain(io.outputs())
+                    .map(|v| v.name.as_str());
                 return Err(SetupError::Unknown {
                     location: map.locate(&format!("components[{i}].promotes[{j}]")),
                     what: format!("variable of component `{}` to promote", c.name),
@@ -170,12 +177,14 @@ pub fn build_model(
     let mut explicit: HashMap<(usize, usize), (usize, usize)> = HashMap::new();
     for (k, conn) in spec.connections.iter().enumerate() {
         let here = format!("connections[{k}]");
-        let src = *out_by_name.get(&conn.from).ok_or_else(|| SetupError::Unknown {
-            location: map.locate(&format!("{here}.from")),
-            what: "output".into(),
-            name: conn.from.clone(),
-            suggestions: suggest(&conn.from, out_by_name.keys().map(String::as_str)),
-        })?;
+        let src = *out_by_name
+            .get(&conn.from)
+            .ok_or_else(|| SetupError::Unknown {
+                location: map.locate(&format!("{here}.from")),
+                what: "output".into(),
+                name: conn.from.clone(),
+                suggestions: suggest(&conn.from, out_by_name.keys().map(String::as_str)),
+            })?;
         let mut targets = Vec::new();
         for (c, slot) in slots.iter().enumerate() {
             for (j, v) in slot.discipline.io().inputs().iter().enumerate() {
@@ -223,10 +232,9 @@ pub fn build_model(
 
     // feeds of every input
     let mut feeds: Vec<Vec<Feed>> = Vec::new();
-    for (c, slot) in slots.iter().enumerate() {
+    for (c, names) in promoted_in.iter().enumerate() {
         let mut f = Vec::new();
-        for j in 0..slot.discipline.io().inputs().len() {
-            let name = &promoted_in[c][j];
+        for (j, name) in names.iter().enumerate() {
             f.push(if let Some(&(src, _)) = explicit.get(&(c, j)) {
                 Feed::Output(src)
             } else if let Some(&src) = out_by_name.get(name) {

@@ -130,7 +130,10 @@ impl GraphView {
             s.push_str(&format!("  \"{n}\" [label=\"{n}\\n{t}\"];\n"));
         }
         for (a, b, vars) in &self.edges {
-            s.push_str(&format!("  \"{a}\" -> \"{b}\" [label=\"{}\"];\n", vars.join(", ")));
+            s.push_str(&format!(
+                "  \"{a}\" -> \"{b}\" [label=\"{}\"];\n",
+                vars.join(", ")
+            ));
         }
         s.push_str("}\n");
         s

@@ -181,10 +181,9 @@ impl ModelCore {
         {
             return Ok(i);
         }
-        let names = self
-            .sources
-            .iter()
-            .flat_map(|s| std::iter::once(s.name.as_str()).chain(s.aliases.iter().map(String::as_str)));
+        let names = self.sources.iter().flat_map(|s| {
+            std::iter::once(s.name.as_str()).chain(s.aliases.iter().map(String::as_str))
+        });
         Err(crate::error::suggest(name, names))
     }
 

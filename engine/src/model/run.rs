@@ -41,7 +41,9 @@ impl ModelCore {
         let range = self.output_range(c);
         let slot = &mut self.slots[c];
         slot.evaluations += 1;
-        let result = slot.discipline.residuals(&slot.inputs, &self.values[range], out);
+        let result = slot
+            .discipline
+            .residuals(&slot.inputs, &self.values[range], out);
         result.map_err(|e| self.eval_error(c, e.message))
     }
 
@@ -51,9 +53,9 @@ impl ModelCore {
         let range = self.output_range(c);
         let slot = &mut self.slots[c];
         slot.linearizations += 1;
-        let result = slot
-            .discipline
-            .linearize(&slot.inputs, &self.values[range], &mut slot.partials);
+        let result =
+            slot.discipline
+                .linearize(&slot.inputs, &self.values[range], &mut slot.partials);
         result.map_err(|e| self.eval_error(c, e.message))
     }
 

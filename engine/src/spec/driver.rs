@@ -5,10 +5,11 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// The coupling strategy, chosen by `type`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum DriverSpec {
     /// Run the model once, coupling solvers included.
+    #[default]
     Analysis,
     /// One optimization over the design variables, with coupling solvers in every evaluation.
     Mdf {
@@ -16,12 +17,6 @@ pub enum DriverSpec {
         #[serde(default)]
         totals: TotalsMode,
     },
-}
-
-impl Default for DriverSpec {
-    fn default() -> Self {
-        DriverSpec::Analysis
-    }
 }
 
 impl DriverSpec {
