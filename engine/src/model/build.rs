@@ -410,7 +410,8 @@ pub fn build_model(
         .map(|s| {
             let src = &core.sources[s];
             format!(
-                "input `{}` is not connected and keeps its default {:?}",
+                "input `{}` (read by `{}`) is not connected and keeps its default {:?}",
+                src.name,
                 src.aliases.join("`, `"),
                 core.source_values(s)
             )
