@@ -1,0 +1,115 @@
+//! Settings of the SQP optimizer, as the YAML spells them.
+
+use serde::{Deserialize, Serialize};
+
+/// Settings of [`Sqp`](super::Sqp). Every field has a default, unknown keys are rejected.
+#[derive(Clone, Debug, PartialEq, Deserialize, Serialize, schemars::JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct SqpSettings {
+    /// Iteration limit (major iterations).
+    pub max_iterations: usize,
+    /// KKT optimality tolerance on the scaled problem (relative to `max(1, |f|)`).
+    pub tolerance: f64,
+    /// Largest acceptable constraint violation, absolute, on the unscaled constraints.
+    pub constraint_tolerance: f64,
+    /// Backtracks allowed in one line search before the optimizer gives up.
+    pub max_line_search: usize,
+    /// Sufficient-decrease (Armijo) constant of the line search, in (0, 1).
+    pub armijo: f64,
+    /// Powell damping threshold of the BFGS update, in [0, 1).
+    pub bfgs_damping: f64,
+    /// Whether the caller should print the iteration table (stored, not used by the optimizer).
+    pub print: bool,
+}
+
+impl Default for SqpSettings {
+    fn default() -> Self {
+        Self {
+            max_iterations: 100,
+            tolerance: 1e-8,
+            constraint_tolerance: 1e-8,
+            max_line_search: 20,
+            armijo: 1e-4,
+            bfgs_damping: 0.2,
+            print: true,
+        }
+    }
+}
+
+impl SqpSettings {
+    /// Checks that every value is usable; the message names the field and what was found.
+    pub fn validate(&self) -> Result<(), String> {
+        positive("tolerance", self.tolerance)?;
+        positive("constraint_tolerance", self.constraint_tolerance)?;
+        if self.max_line_search == 0 {
+            return Err("max_line_search must be at least 1, found 0".into());
+        }
+        if !(self.armijo > 0.0 && self.armijo < 1.0) {
+            return Err(format!("armijo must lie in (0, 1), found {}", self.armijo));
+        }
+        if !(self.bfgs_damping >= 0.0 && self.bfgs_damping < 1.0) {
+            return Err(format!(
+                "bfgs_damping must lie in [0, 1), found {}",
+                self.bfgs_damping
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn positive(name: &str, value: f64) -> Result<(), String> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name} must be a positive finite number, found {value}"
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::de::value::{Error as ValueError, MapDeserializer};
+
+    fn from_pairs(pairs: Vec<(&'static str, f64)>) -> Result<SqpSettings, ValueError> {
+        SqpSettings::deserialize(MapDeserializer::new(pairs.into_iter()))
+    }
+
+    #[test]
+    fn defaults_are_valid() {
+        let s = SqpSettings::default();
+        assert_eq!(s.max_iterations, 100);
+        assert_eq!(s.tolerance, 1e-8);
+        assert_eq!(s.max_line_search, 20);
+        assert!(s.print);
+        assert!(s.validate().is_ok());
+    }
+
+    #[test]
+    fn missing_keys_take_defaults_and_unknown_keys_are_rejected() {
+        let s = from_pairs(vec![("tolerance", 1e-6)]).unwrap();
+        assert_eq!(s.tolerance, 1e-6);
+        assert_eq!(s.armijo, 1e-4);
+        let err = from_pairs(vec![("tolerence", 1e-6)]).unwrap_err();
+        assert!(err.to_string().contains("tolerence"), "{err}");
+    }
+
+    #[test]
+    fn bad_values_are_named() {
+        let mut s = SqpSettings {
+            tolerance: -1.0,
+            ..SqpSettings::default()
+        };
+        assert!(s.validate().unwrap_err().contains("tolerance"));
+        s.tolerance = 1e-8;
+        s.armijo = 1.5;
+        assert!(s.validate().unwrap_err().contains("armijo"));
+        s.armijo = 1e-4;
+        s.bfgs_damping = f64::NAN;
+        assert!(s.validate().unwrap_err().contains("bfgs_damping"));
+        s.bfgs_damping = 0.2;
+        s.max_line_search = 0;
+        assert!(s.validate().unwrap_err().contains("max_line_search"));
+    }
+}
