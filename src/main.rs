@@ -10,7 +10,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "solstice", version, about = "Declarative MDO: YAML problems, AD partials, coupling strategies")]
+#[command(
+    name = "solstice",
+    version,
+    about = "Declarative MDO: YAML problems, AD partials, coupling strategies"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -98,7 +102,10 @@ fn load(file: &str, set: &[String], strict: bool) -> Result<Problem, ExitCode> {
                 eprintln!("{}: {w}", if strict { "error" } else { "warning" });
             }
             if strict && !p.model.warnings.is_empty() {
-                eprintln!("error: --strict: {} setup warning(s)", p.model.warnings.len());
+                eprintln!(
+                    "error: --strict: {} setup warning(s)",
+                    p.model.warnings.len()
+                );
                 return Err(ExitCode::from(1));
             }
             Ok(p)
@@ -210,7 +217,11 @@ fn real_main() -> Result<ExitCode> {
                     }
                 }
             }
-            Ok(if ok { ExitCode::SUCCESS } else { ExitCode::from(1) })
+            Ok(if ok {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            })
         }
         Command::Graph { file, format } => {
             let problem = match load(&file, &[], false) {
@@ -231,15 +242,31 @@ fn real_main() -> Result<ExitCode> {
                 match registry.build(&e.name, &serde_json::Value::Null) {
                     Ok(d) => {
                         for v in d.io().inputs() {
-                            println!("    in  {:<12} {:?} {}  {}", v.name, v.shape, v.units.as_deref().unwrap_or("-"), v.description);
+                            println!(
+                                "    in  {:<12} {:?} {}  {}",
+                                v.name,
+                                v.shape,
+                                v.units.as_deref().unwrap_or("-"),
+                                v.description
+                            );
                         }
                         for v in d.io().outputs() {
-                            println!("    out {:<12} {:?} {}  {}", v.name, v.shape, v.units.as_deref().unwrap_or("-"), v.description);
+                            println!(
+                                "    out {:<12} {:?} {}  {}",
+                                v.name,
+                                v.shape,
+                                v.units.as_deref().unwrap_or("-"),
+                                v.description
+                            );
                         }
                     }
                     Err(_) => println!("    (inputs and outputs depend on the options)"),
                 }
-                if let Some(props) = e.options_schema.get("properties").and_then(|p| p.as_object()) {
+                if let Some(props) = e
+                    .options_schema
+                    .get("properties")
+                    .and_then(|p| p.as_object())
+                {
                     for (k, v) in props {
                         let doc = v.get("description").and_then(|d| d.as_str()).unwrap_or("");
                         println!("    option {k}: {doc}");

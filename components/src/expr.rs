@@ -75,7 +75,11 @@ impl ExprComponent {
             }
         }
         let mut known: Vec<&str> = outputs.clone();
-        known.extend(exprs.iter().flat_map(|e| e.inputs().iter().map(String::as_str)));
+        known.extend(
+            exprs
+                .iter()
+                .flat_map(|e| e.inputs().iter().map(String::as_str)),
+        );
         for name in options.variables.keys() {
             if !known.contains(&name.as_str()) {
                 let s = solstice_engine::error::suggest(name, known.iter().copied());
@@ -189,7 +193,9 @@ impl ExplicitComponent for ExprComponent {
             let args: Vec<&[S]> = handles.iter().map(|h| &i[*h]).collect();
             let n = out.size();
             let lens: Vec<usize> = handles.iter().map(|h| h.size()).collect();
-            let len = e.result_len(&lens).map_err(|err| ComputeError::new(err.to_string()))?;
+            let len = e
+                .result_len(&lens)
+                .map_err(|err| ComputeError::new(err.to_string()))?;
             if len == n {
                 e.evaluate(&args, &mut o[*out]);
             } else {
@@ -199,5 +205,56 @@ impl ExplicitComponent for ExprComponent {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn build(exprs: &[&str], vars: &str) -> Box<dyn Discipline> {
+        let options: ExprOptions = serde_json::from_str(&format!(
+            "{{\"exprs\": {}, \"variables\": {vars}}}",
+            serde_json::to_string(exprs).unwrap()
+        ))
+        .unwrap();
+        Box::new(AutoDiff::explicit(ExprComponent::new(options).unwrap()).unwrap())
+    }
+
+    #[test]
+    fn vectorized_formula_is_diagonal_and_one_pass() {
+        // one colour per diagonal input, whatever the node count
+        let small = build(
+            &["q = 0.5*rho*V^2"],
+            "{\"V\": {\"shape\": [3]}, \"rho\": {\"shape\": [3]}}",
+        );
+        let mut d = build(
+            &["q = 0.5*rho*V^2"],
+            "{\"V\": {\"shape\": [500]}, \"rho\": {\"shape\": [500]}}",
+        );
+        assert_eq!(d.dual_passes(), 2);
+        assert_eq!(small.dual_passes(), 2);
+        let n = 500;
+        let x: Vec<f64> = (0..2 * n).map(|k| 1.0 + k as f64 * 0.01).collect();
+        let mut q = vec![0.0; n];
+        d.solve(&x, &mut q).unwrap();
+        // inputs are declared in order of appearance: rho, then V
+        let (rho, v) = (x[0], x[n]);
+        assert!((q[0] - 0.5 * rho * v * v).abs() < 1e-14);
+        let mut jac = vec![0.0; d.pattern().nnz()];
+        d.linearize(&x, &[], &mut jac).unwrap();
+        assert_eq!(jac.len(), 2 * n);
+    }
+
+    #[test]
+    fn unknown_variable_metadata_is_an_error_with_suggestion() {
+        let options = ExprOptions {
+            exprs: vec!["y = 2*x".into()],
+            variables: [("xx".to_string(), ExprVariable::default())]
+                .into_iter()
+                .collect(),
+        };
+        let e = ExprComponent::new(options).unwrap_err();
+        assert!(e.contains("did you mean `x`"), "{e}");
     }
 }

@@ -148,7 +148,11 @@ pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         .filter(|(s, c)| *s >= 0.8 || (!name.is_empty() && c.contains(name)))
         .collect();
     scored.sort_by(|a, b| b.0.total_cmp(&a.0));
-    scored.into_iter().take(3).map(|(_, c)| c.to_string()).collect()
+    scored
+        .into_iter()
+        .take(3)
+        .map(|(_, c)| c.to_string())
+        .collect()
 }
 
 #[cfg(test)]
@@ -157,7 +161,10 @@ mod tests {
 
     #[test]
     fn suggestions_rank_close_names() {
-        let s = suggest("sellar.dicipline1", ["sellar.discipline1", "sellar.discipline2", "expr"]);
+        let s = suggest(
+            "sellar.dicipline1",
+            ["sellar.discipline1", "sellar.discipline2", "expr"],
+        );
         assert_eq!(s[0], "sellar.discipline1");
         assert!(!s.contains(&"expr".to_string()));
     }

@@ -70,9 +70,15 @@ impl SparseLu {
 
     fn check(&self, rhs: &[f64]) -> Result<&Lu<usize, f64>, String> {
         if rhs.len() != self.n {
-            return Err(format!("right-hand side of {} for a {} matrix", rhs.len(), self.n));
+            return Err(format!(
+                "right-hand side of {} for a {} matrix",
+                rhs.len(),
+                self.n
+            ));
         }
-        self.lu.as_ref().ok_or_else(|| "no factorization yet".to_string())
+        self.lu
+            .as_ref()
+            .ok_or_else(|| "no factorization yet".to_string())
     }
 
     /// Solves `A x = b` in place.

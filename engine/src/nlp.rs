@@ -67,11 +67,15 @@ pub trait Nlp {
     fn jacobian_values(&mut self, x: &[f64], values: &mut [f64]) -> Result<(), EvalError>;
     /// Names of the variables (for tables and reports); defaults to `x[i]`.
     fn variable_names(&self) -> Vec<String> {
-        (0..self.num_variables()).map(|i| format!("x[{i}]")).collect()
+        (0..self.num_variables())
+            .map(|i| format!("x[{i}]"))
+            .collect()
     }
     /// Names of the constraints; defaults to `g[i]`.
     fn constraint_names(&self) -> Vec<String> {
-        (0..self.num_constraints()).map(|i| format!("g[{i}]")).collect()
+        (0..self.num_constraints())
+            .map(|i| format!("g[{i}]"))
+            .collect()
     }
 }
 

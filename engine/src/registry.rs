@@ -106,14 +106,9 @@ impl Registry {
         O: DeserializeOwned + JsonSchema + 'static,
         C: ExplicitComponent,
     {
-        let schema = serde_json::to_value(schemars::schema_for!(O)).unwrap_or_default();
-        let c: Constructor = Box::new(move |options| {
-            let settings = parse_options::<O>(options)?;
-            let component = make(settings).map_err(BuildError::Setup)?;
-            Ok(Box::new(AutoDiff::explicit(component).map_err(BuildError::Setup)?)
-                as Box<dyn Discipline>)
+        self.register_with::<O, C>(name, description, make, |c| {
+            Ok(Box::new(AutoDiff::explicit(c)?))
         });
-        self.insert(name, description, schema, c);
     }
 
     /// Registers an implicit component type built from settings `O`.
@@ -126,12 +121,26 @@ impl Registry {
         O: DeserializeOwned + JsonSchema + 'static,
         C: ImplicitComponent,
     {
+        self.register_with::<O, C>(name, description, make, |c| {
+            Ok(Box::new(AutoDiff::implicit(c)?))
+        });
+    }
+
+    fn register_with<O, C>(
+        &mut self,
+        name: &str,
+        description: &str,
+        make: fn(O) -> Result<C, String>,
+        adapt: fn(C) -> Result<Box<dyn Discipline>, String>,
+    ) where
+        O: DeserializeOwned + JsonSchema + 'static,
+        C: 'static,
+    {
         let schema = serde_json::to_value(schemars::schema_for!(O)).unwrap_or_default();
         let c: Constructor = Box::new(move |options| {
             let settings = parse_options::<O>(options)?;
             let component = make(settings).map_err(BuildError::Setup)?;
-            Ok(Box::new(AutoDiff::implicit(component).map_err(BuildError::Setup)?)
-                as Box<dyn Discipline>)
+            adapt(component).map_err(BuildError::Setup)
         });
         self.insert(name, description, schema, c);
     }

@@ -126,7 +126,11 @@ impl Totals {
 
     /// Linearizes every component at the current (converged) values and returns the dense
     /// row-major `functions × design` Jacobian.
-    pub fn compute(&mut self, core: &mut ModelCore, mode: TotalsMode) -> Result<Vec<f64>, EvalError> {
+    pub fn compute(
+        &mut self,
+        core: &mut ModelCore,
+        mode: TotalsMode,
+    ) -> Result<Vec<f64>, EvalError> {
         for c in 0..core.slots.len() {
             core.linearize_component(c)?;
         }
@@ -145,7 +149,9 @@ impl Totals {
         match self.resolve_mode(mode) {
             TotalsMode::Adjoint => {
                 for (i, f) in self.functions.iter().enumerate() {
-                    let FunctionKind::Unknown(u) = *f else { continue };
+                    let FunctionKind::Unknown(u) = *f else {
+                        continue;
+                    };
                     rhs.fill(0.0);
                     rhs[u] = 1.0;
                     self.lu.solve_transpose(&mut rhs).map_err(fail)?;

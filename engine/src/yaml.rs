@@ -316,7 +316,13 @@ pub fn apply_override(root: &mut Value, text: &str) -> Result<String, String> {
                 }
                 node = &mut items[idx];
             }
-            Value::Mapping(map) => {
+            Value::Mapping(_) | Value::Null => {
+                if node.is_null() {
+                    *node = Value::Mapping(Default::default());
+                }
+                let Value::Mapping(map) = node else {
+                    return Err(format!("`{path}` could not be made a mapping"));
+                };
                 path = join(&path, seg);
                 let k = Value::String(seg.clone());
                 if last {
@@ -326,20 +332,6 @@ pub fn apply_override(root: &mut Value, text: &str) -> Result<String, String> {
                 node = map
                     .entry(k)
                     .or_insert_with(|| Value::Mapping(Default::default()));
-            }
-            Value::Null => {
-                *node = Value::Mapping(Default::default());
-                path = join(&path, seg);
-                if let Value::Mapping(map) = node {
-                    let k = Value::String(seg.clone());
-                    if last {
-                        map.insert(k, new);
-                        return Ok(path);
-                    }
-                    node = map
-                        .entry(k)
-                        .or_insert_with(|| Value::Mapping(Default::default()));
-                }
             }
             _ => return Err(format!("`{path}` is a plain value, it has no `{seg}`")),
         }

@@ -40,17 +40,31 @@ impl Discipline1 {
 
 impl ExplicitComponent for Discipline1 {
     fn setup(&mut self, io: &mut Io) {
-        let z = io.add_input("z", VarSpec::values(&[5.0, 2.0]).describe("global design variables"));
+        let z = io.add_input(
+            "z",
+            VarSpec::values(&[5.0, 2.0]).describe("global design variables"),
+        );
         let x = io.add_input("x", VarSpec::scalar(1.0).describe("local design variable"));
-        let y2 = io.add_input("y2", VarSpec::scalar(1.0).describe("coupling from discipline 2"));
-        let y1 = io.add_output("y1", VarSpec::scalar(1.0).describe("coupling to discipline 2"));
+        let y2 = io.add_input(
+            "y2",
+            VarSpec::scalar(1.0).describe("coupling from discipline 2"),
+        );
+        let y1 = io.add_output(
+            "y1",
+            VarSpec::scalar(1.0).describe("coupling to discipline 2"),
+        );
         self.handles = Some((z, x, y2, y1));
     }
 
     fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
-        let (z, x, y2, y1) = self.handles.ok_or_else(|| ComputeError::new("setup not run"))?;
+        let (z, x, y2, y1) = self
+            .handles
+            .ok_or_else(|| ComputeError::new("setup not run"))?;
         let z = &i[z];
-        o.set(y1, z[0] * z[0] + z[1] + i.scalar(x) - i.scalar(y2) * self.options.coupling);
+        o.set(
+            y1,
+            z[0] * z[0] + z[1] + i.scalar(x) - i.scalar(y2) * self.options.coupling,
+        );
         Ok(())
     }
 }

@@ -27,14 +27,25 @@ impl Discipline2 {
 
 impl ExplicitComponent for Discipline2 {
     fn setup(&mut self, io: &mut Io) {
-        let z = io.add_input("z", VarSpec::values(&[5.0, 2.0]).describe("global design variables"));
-        let y1 = io.add_input("y1", VarSpec::scalar(1.0).describe("coupling from discipline 1"));
-        let y2 = io.add_output("y2", VarSpec::scalar(1.0).describe("coupling to discipline 1"));
+        let z = io.add_input(
+            "z",
+            VarSpec::values(&[5.0, 2.0]).describe("global design variables"),
+        );
+        let y1 = io.add_input(
+            "y1",
+            VarSpec::scalar(1.0).describe("coupling from discipline 1"),
+        );
+        let y2 = io.add_output(
+            "y2",
+            VarSpec::scalar(1.0).describe("coupling to discipline 1"),
+        );
         self.handles = Some((z, y1, y2));
     }
 
     fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
-        let (z, y1, y2) = self.handles.ok_or_else(|| ComputeError::new("setup not run"))?;
+        let (z, y1, y2) = self
+            .handles
+            .ok_or_else(|| ComputeError::new("setup not run"))?;
         let z = &i[z];
         o.set(y2, i.scalar(y1).abs().sqrt() + z[0] + z[1]);
         Ok(())

@@ -169,7 +169,7 @@ mod tests {
         let p = [Dual64::new(2.0, 1.0), Dual64::new(12.0, 0.0)];
         let y = solve_scalar(&Cubic, &p, &b).unwrap();
         assert!((y.re - 2.0).abs() < 1e-13); // 8 + 4 − 12 = 0
-        // dy/dp0 = −r_p0 / r_y = −y / (3y² + p0) = −2/14
+                                             // dy/dp0 = −r_p0 / r_y = −y / (3y² + p0) = −2/14
         assert!((y.eps + 2.0 / 14.0).abs() < 1e-13);
     }
 

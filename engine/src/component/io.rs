@@ -214,10 +214,13 @@ impl Io {
 
     fn check_name(&mut self, name: &str) {
         if name.is_empty() || self.find(name).is_some() {
-            self.errors.push(format!("variable `{name}` is declared twice or has no name"));
+            self.errors.push(format!(
+                "variable `{name}` is declared twice or has no name"
+            ));
         }
         if invalid_name(name) {
-            self.errors.push(format!("variable name `{name}` is not valid"));
+            self.errors
+                .push(format!("variable name `{name}` is not valid"));
         }
     }
 
@@ -344,7 +347,10 @@ impl Io {
 
     /// Flat default values of all outputs.
     pub fn output_defaults(&self) -> Vec<f64> {
-        self.outputs.iter().flat_map(|v| v.default.clone()).collect()
+        self.outputs
+            .iter()
+            .flat_map(|v| v.default.clone())
+            .collect()
     }
 }
 

@@ -29,9 +29,7 @@ impl Sparsity {
     /// The (row, col) positions of the block for an `of` of `m` elements and a `wrt` of `n`.
     pub fn positions(&self, m: usize, n: usize) -> Result<Vec<(usize, usize)>, String> {
         match self {
-            Sparsity::Dense => Ok((0..m)
-                .flat_map(|r| (0..n).map(move |c| (r, c)))
-                .collect()),
+            Sparsity::Dense => Ok((0..m).flat_map(|r| (0..n).map(move |c| (r, c))).collect()),
             Sparsity::Diagonal => {
                 if m != n {
                     return Err(format!(

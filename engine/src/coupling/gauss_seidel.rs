@@ -38,7 +38,11 @@ impl BlockSolver for GaussSeidel {
         "gauss_seidel"
     }
 
-    fn solve(&mut self, core: &mut ModelCore, members: &[usize]) -> Result<BlockOutcome, EvalError> {
+    fn solve(
+        &mut self,
+        core: &mut ModelCore,
+        members: &[usize],
+    ) -> Result<BlockOutcome, EvalError> {
         let s = self.settings.clone();
         let mut history = Vec::new();
         let mut theta = s.relaxation;

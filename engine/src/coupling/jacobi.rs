@@ -29,7 +29,11 @@ impl BlockSolver for Jacobi {
         "jacobi"
     }
 
-    fn solve(&mut self, core: &mut ModelCore, members: &[usize]) -> Result<BlockOutcome, EvalError> {
+    fn solve(
+        &mut self,
+        core: &mut ModelCore,
+        members: &[usize],
+    ) -> Result<BlockOutcome, EvalError> {
         let s = self.settings.clone();
         let mut history = Vec::new();
         let mut first = None;
@@ -42,7 +46,12 @@ impl BlockSolver for Jacobi {
                 core.solve_gathered(m)?;
             }
             block_values(core, members, &mut self.after);
-            let d: Vec<f64> = self.after.iter().zip(&self.before).map(|(a, b)| a - b).collect();
+            let d: Vec<f64> = self
+                .after
+                .iter()
+                .zip(&self.before)
+                .map(|(a, b)| a - b)
+                .collect();
             let norm = norm2(&d);
             history.push(norm);
             let norm0 = *first.get_or_insert(norm);

@@ -32,7 +32,8 @@ pub trait BlockSolver: Send {
     /// Its name as the YAML spells it.
     fn name(&self) -> &'static str;
     /// Solves the block in place.
-    fn solve(&mut self, core: &mut ModelCore, members: &[usize]) -> Result<BlockOutcome, EvalError>;
+    fn solve(&mut self, core: &mut ModelCore, members: &[usize])
+        -> Result<BlockOutcome, EvalError>;
 }
 
 /// The solver a spec asks for.

@@ -29,7 +29,11 @@ impl Newton {
         }
     }
 
-    fn residuals(core: &mut ModelCore, members: &[usize], r: &mut Vec<f64>) -> Result<(), EvalError> {
+    fn residuals(
+        core: &mut ModelCore,
+        members: &[usize],
+        r: &mut Vec<f64>,
+    ) -> Result<(), EvalError> {
         r.clear();
         for &m in members {
             let n = core.slots[m].output_len;
@@ -46,7 +50,11 @@ impl BlockSolver for Newton {
         "newton"
     }
 
-    fn solve(&mut self, core: &mut ModelCore, members: &[usize]) -> Result<BlockOutcome, EvalError> {
+    fn solve(
+        &mut self,
+        core: &mut ModelCore,
+        members: &[usize],
+    ) -> Result<BlockOutcome, EvalError> {
         let s = self.settings.clone();
         if self.setup.is_none() {
             let mut unknown_of = vec![None; core.values.len()];
@@ -59,8 +67,8 @@ impl BlockSolver for Newton {
             }
             let none = vec![None; core.values.len()];
             let a = Assembly::new(core, members, &unknown_of, &none, n, 0);
-            let lu = SparseLu::new(n, &a.rows_u, &a.cols_u)
-                .map_err(|e| EvalError::new("newton", e))?;
+            let lu =
+                SparseLu::new(n, &a.rows_u, &a.cols_u).map_err(|e| EvalError::new("newton", e))?;
             self.setup = Some((a, lu));
         }
         let (assembly, lu) = self.setup.as_mut().expect("set above");
@@ -98,13 +106,19 @@ impl BlockSolver for Newton {
                 trial.extend(u.iter().zip(&step).map(|(a, d)| a + t * d));
                 set_block_values(core, members, &trial);
                 let ok = Self::residuals(core, members, &mut r_trial);
-                let n_trial = if ok.is_ok() { norm2(&r_trial) } else { f64::INFINITY };
+                let n_trial = if ok.is_ok() {
+                    norm2(&r_trial)
+                } else {
+                    f64::INFINITY
+                };
                 let accept = n_trial.is_finite() && n_trial <= (1.0 - 1e-4 * t) * norm;
                 if !s.line_search || accept || backtracks >= s.max_backtracks {
                     if !n_trial.is_finite() {
                         set_block_values(core, members, &u);
                         ok?;
-                        return Err(step_failed("the Newton step gave non-finite residuals".into()));
+                        return Err(step_failed(
+                            "the Newton step gave non-finite residuals".into(),
+                        ));
                     }
                     break;
                 }
@@ -126,6 +140,9 @@ impl BlockSolver for Newton {
 }
 
 fn members_name(core: &ModelCore, members: &[usize]) -> String {
-    let names: Vec<&str> = members.iter().map(|&m| core.slots[m].name.as_str()).collect();
+    let names: Vec<&str> = members
+        .iter()
+        .map(|&m| core.slots[m].name.as_str())
+        .collect();
     format!("newton block [{}]", names.join(", "))
 }

@@ -42,7 +42,11 @@ pub struct MdfProblem<'a> {
 
 impl<'a> MdfProblem<'a> {
     /// Poses the NLP of a model and its targets.
-    pub fn new(model: &'a mut Model, targets: &'a Targets, mode: TotalsMode) -> Result<Self, String> {
+    pub fn new(
+        model: &'a mut Model,
+        targets: &'a Targets,
+        mode: TotalsMode,
+    ) -> Result<Self, String> {
         let objective = targets
             .objective
             .as_ref()
@@ -166,14 +170,34 @@ impl Nlp for MdfProblem<'_> {
     }
 
     fn variable_bounds(&self) -> (Vec<f64>, Vec<f64>) {
-        let lower = self.targets.design.iter().flat_map(|d| d.lower.clone()).collect();
-        let upper = self.targets.design.iter().flat_map(|d| d.upper.clone()).collect();
+        let lower = self
+            .targets
+            .design
+            .iter()
+            .flat_map(|d| d.lower.clone())
+            .collect();
+        let upper = self
+            .targets
+            .design
+            .iter()
+            .flat_map(|d| d.upper.clone())
+            .collect();
         (lower, upper)
     }
 
     fn constraint_bounds(&self) -> (Vec<f64>, Vec<f64>) {
-        let lower = self.targets.constraints.iter().flat_map(|c| c.lower.clone()).collect();
-        let upper = self.targets.constraints.iter().flat_map(|c| c.upper.clone()).collect();
+        let lower = self
+            .targets
+            .constraints
+            .iter()
+            .flat_map(|c| c.lower.clone())
+            .collect();
+        let upper = self
+            .targets
+            .constraints
+            .iter()
+            .flat_map(|c| c.upper.clone())
+            .collect();
         (lower, upper)
     }
 
@@ -191,10 +215,25 @@ impl Nlp for MdfProblem<'_> {
 
     fn scaling(&self) -> NlpScaling {
         NlpScaling {
-            x_scaler: self.targets.design.iter().flat_map(|d| d.scaler.clone()).collect(),
-            x_adder: self.targets.design.iter().flat_map(|d| d.adder.clone()).collect(),
+            x_scaler: self
+                .targets
+                .design
+                .iter()
+                .flat_map(|d| d.scaler.clone())
+                .collect(),
+            x_adder: self
+                .targets
+                .design
+                .iter()
+                .flat_map(|d| d.adder.clone())
+                .collect(),
             f_scaler: self.targets.objective.as_ref().map_or(1.0, |o| o.scaler),
-            g_scaler: self.targets.constraints.iter().flat_map(|c| c.scaler.clone()).collect(),
+            g_scaler: self
+                .targets
+                .constraints
+                .iter()
+                .flat_map(|c| c.scaler.clone())
+                .collect(),
         }
     }
 
@@ -216,7 +255,9 @@ impl Nlp for MdfProblem<'_> {
     }
 
     fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
-        let rows = (0..self.m).flat_map(|i| std::iter::repeat_n(i, self.n)).collect();
+        let rows = (0..self.m)
+            .flat_map(|i| std::iter::repeat_n(i, self.n))
+            .collect();
         let cols = (0..self.m).flat_map(|_| 0..self.n).collect();
         (rows, cols)
     }
@@ -245,7 +286,12 @@ impl Nlp for MdfProblem<'_> {
 }
 
 /// A report with the problem's current objective, design variables and constraints filled in.
-pub(super) fn base_report(problem: &Problem, optimizer: &str, status: &str, message: String) -> Report {
+pub(super) fn base_report(
+    problem: &Problem,
+    optimizer: &str,
+    status: &str,
+    message: String,
+) -> Report {
     let core = &problem.model.core;
     let tol = match &problem.spec.optimizer {
         OptimizerSpec::Sqp(s) => s.constraint_tolerance,
@@ -258,7 +304,12 @@ pub(super) fn base_report(problem: &Problem, optimizer: &str, status: &str, mess
     let design_variables = t
         .design
         .iter()
-        .map(|d| (d.name.clone(), core.values[core.global_range(&d.var)].to_vec()))
+        .map(|d| {
+            (
+                d.name.clone(),
+                core.values[core.global_range(&d.var)].to_vec(),
+            )
+        })
         .collect();
     let constraints = t
         .constraints

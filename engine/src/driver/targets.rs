@@ -76,9 +76,8 @@ impl Targets {
     /// Resolves the spec's targets against the model.
     pub fn resolve(spec: &ProblemSpec, model: &Model, map: &SourceMap) -> Result<Self, SetupError> {
         let core = &model.core;
-        let lookup = |name: &str, path: &str| {
-            core.resolve(name).map_err(|m| bad(map.locate_key(path), m))
-        };
+        let lookup =
+            |name: &str, path: &str| core.resolve(name).map_err(|m| bad(map.locate_key(path), m));
         let mut t = Targets::default();
         for (name, d) in &spec.design_variables {
             let here = format!("design_variables.{name}");
@@ -99,20 +98,23 @@ impl Targets {
                     .map_err(|e| bad(map.locate(&format!("{here}.units")), e))?,
                 None => crate::units::Conversion::identity(),
             };
-            let expand = |v: &Option<Values>, key: &str, fill: f64, convert: bool| {
-                match v {
-                    None => Ok(vec![fill; n]),
-                    Some(v) => v
-                        .expand(n)
-                        .map(|x| {
-                            if convert {
-                                x.iter().map(|&e| conv.apply(e)).collect()
-                            } else {
-                                x
-                            }
-                        })
-                        .map_err(|m| bad(map.locate(&format!("{here}.{key}")), format!("`{name}`: {m}"))),
-                }
+            let expand = |v: &Option<Values>, key: &str, fill: f64, convert: bool| match v {
+                None => Ok(vec![fill; n]),
+                Some(v) => v
+                    .expand(n)
+                    .map(|x| {
+                        if convert {
+                            x.iter().map(|&e| conv.apply(e)).collect()
+                        } else {
+                            x
+                        }
+                    })
+                    .map_err(|m| {
+                        bad(
+                            map.locate(&format!("{here}.{key}")),
+                            format!("`{name}`: {m}"),
+                        )
+                    }),
             };
             let lower = expand(&d.lower, "lower", f64::NEG_INFINITY, true)?;
             let upper = expand(&d.upper, "upper", f64::INFINITY, true)?;
@@ -131,14 +133,8 @@ impl Targets {
                 Some(_) => Some(expand(&d.initial, "initial", 0.0, true)?),
                 None => None,
             };
-            let (scaler, adder) = scaling(
-                n,
-                &d.scaler,
-                &d.adder,
-                &d.reference,
-                &d.ref0,
-            )
-            .map_err(|m| bad(map.locate(&here), format!("`{name}`: {m}")))?;
+            let (scaler, adder) = scaling(n, &d.scaler, &d.adder, &d.reference, &d.ref0)
+                .map_err(|m| bad(map.locate(&here), format!("`{name}`: {m}")))?;
             t.design.push(DesignTarget {
                 name: name.clone(),
                 var,
@@ -185,7 +181,12 @@ impl Targets {
                 Some(v) => v
                     .expand(n)
                     .map(|x| x.iter().map(|&e| conv.apply(e)).collect())
-                    .map_err(|m| bad(map.locate(&format!("{here}.{key}")), format!("`{name}`: {m}"))),
+                    .map_err(|m| {
+                        bad(
+                            map.locate(&format!("{here}.{key}")),
+                            format!("`{name}`: {m}"),
+                        )
+                    }),
             };
             let (lower, upper) = if c.equals.is_some() {
                 if c.lower.is_some() || c.upper.is_some() {
