@@ -39,9 +39,8 @@ mod tests {
             d.solve(&xm, &mut fm).unwrap();
             let fd = (fp[i] - fm[i]) / (2.0 * h);
             assert!(
-                (jac[nz] - fd).abs() < 1e-7 * fd.abs().max(1.0),
-                "({i},{j}): {} vs {fd}",
-                jac[nz]
+                (ad - fd).abs() < 1e-7 * fd.abs().max(1.0),
+                "({i},{j}): {ad} vs {fd}"
             );
         }
     }
