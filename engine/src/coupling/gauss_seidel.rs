@@ -5,7 +5,7 @@
 //! update is `u ← u + θ Δ`, with `θ` from the Irons–Tuck form of Aitken's Δ² process
 //! (`θₖ = θₖ₋₁ (1 − (Δₖ − Δₖ₋₁)·Δₖ / ‖Δₖ − Δₖ₋₁‖²)`), clipped to the configured limits.
 
-use super::{block_values, norm2, set_block_values, BlockOutcome, BlockSolver};
+use super::{block_values, norm2, set_block_values, within, BlockOutcome, BlockSolver};
 use crate::error::EvalError;
 use crate::model::ModelCore;
 use crate::spec::GaussSeidelSpec;
@@ -59,12 +59,8 @@ impl BlockSolver for GaussSeidel {
             let norm = norm2(&self.delta);
             history.push(norm);
             let norm0 = *first.get_or_insert(norm);
-            if norm <= s.atol || norm <= s.rtol * norm0 {
-                return Ok(BlockOutcome {
-                    converged: true,
-                    iterations: it,
-                    residual_history: history,
-                });
+            if within(norm, norm0, s.atol, s.rtol) {
+                return Ok(BlockOutcome::new(true, it, history));
             }
             if s.aitken && it > 1 {
                 let mut num = 0.0;
@@ -86,10 +82,6 @@ impl BlockSolver for GaussSeidel {
             std::mem::swap(&mut self.before, &mut self.after);
             std::mem::swap(&mut self.previous_delta, &mut self.delta);
         }
-        Ok(BlockOutcome {
-            converged: false,
-            iterations: s.max_iterations,
-            residual_history: history,
-        })
+        Ok(BlockOutcome::new(false, s.max_iterations, history))
     }
 }

@@ -1,6 +1,6 @@
 //! Nonlinear block Jacobi: every member runs on the outputs of the previous sweep.
 
-use super::{block_values, norm2, BlockOutcome, BlockSolver};
+use super::{block_values, norm2, within, BlockOutcome, BlockSolver};
 use crate::error::EvalError;
 use crate::model::ModelCore;
 use crate::spec::JacobiSpec;
@@ -55,19 +55,11 @@ impl BlockSolver for Jacobi {
             let norm = norm2(&d);
             history.push(norm);
             let norm0 = *first.get_or_insert(norm);
-            if norm <= s.atol || norm <= s.rtol * norm0 {
-                return Ok(BlockOutcome {
-                    converged: true,
-                    iterations: it,
-                    residual_history: history,
-                });
+            if within(norm, norm0, s.atol, s.rtol) {
+                return Ok(BlockOutcome::new(true, it, history));
             }
             std::mem::swap(&mut self.before, &mut self.after);
         }
-        Ok(BlockOutcome {
-            converged: false,
-            iterations: s.max_iterations,
-            residual_history: history,
-        })
+        Ok(BlockOutcome::new(false, s.max_iterations, history))
     }
 }

@@ -64,6 +64,21 @@ pub(crate) fn set_block_values(core: &mut ModelCore, members: &[usize], values: 
     }
 }
 
+/// Whether a residual norm meets `atol`, or `rtol` relative to the first norm.
+pub(crate) fn within(norm: f64, first: f64, atol: f64, rtol: f64) -> bool {
+    norm <= atol || norm <= rtol * first
+}
+
+impl BlockOutcome {
+    pub(crate) fn new(converged: bool, iterations: usize, residual_history: Vec<f64>) -> Self {
+        Self {
+            converged,
+            iterations,
+            residual_history,
+        }
+    }
+}
+
 pub(crate) fn norm2(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }

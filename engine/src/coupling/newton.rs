@@ -5,7 +5,7 @@
 //! factorization is computed on the first iteration and reused after. A backtracking line search
 //! on the residual 2-norm (Armijo, halving) guards the step.
 
-use super::{block_values, norm2, set_block_values, BlockOutcome, BlockSolver};
+use super::{block_values, norm2, set_block_values, within, BlockOutcome, BlockSolver};
 use crate::error::EvalError;
 use crate::linalg::SparseLu;
 use crate::model::{Assembly, ModelCore};
@@ -83,12 +83,8 @@ impl BlockSolver for Newton {
         let norm0 = norm;
         history.push(norm);
         for it in 0..s.max_iterations {
-            if norm <= s.atol || norm <= s.rtol * norm0 {
-                return Ok(BlockOutcome {
-                    converged: true,
-                    iterations: it,
-                    residual_history: history,
-                });
+            if within(norm, norm0, s.atol, s.rtol) {
+                return Ok(BlockOutcome::new(true, it, history));
             }
             for &m in members {
                 core.linearize_component(m)?;
@@ -130,12 +126,8 @@ impl BlockSolver for Newton {
             norm = norm2(&r);
             history.push(norm);
         }
-        let converged = norm <= s.atol || norm <= s.rtol * norm0;
-        Ok(BlockOutcome {
-            converged,
-            iterations: s.max_iterations,
-            residual_history: history,
-        })
+        let converged = within(norm, norm0, s.atol, s.rtol);
+        Ok(BlockOutcome::new(converged, s.max_iterations, history))
     }
 }
 
