@@ -11,19 +11,50 @@ use crate::error::{suggest, Location, SetupError};
 use crate::spec::ProblemSpec;
 use serde_yaml::Value;
 use std::collections::HashMap;
+use std::sync::{Arc, OnceLock};
 use yaml_rust2::parser::{Event, MarkedEventReceiver, Parser};
 use yaml_rust2::scanner::Marker;
 
 /// Dotted paths (`components[0].type`) to 1-based (line, column) of a file.
-#[derive(Clone, Debug, Default, PartialEq)]
+///
+/// The map is built from the text on first use: only errors need it, so a problem that loads
+/// cleanly never pays for it.
+#[derive(Clone, Debug, Default)]
 pub struct SourceMap {
     file: String,
-    values: HashMap<String, (usize, usize)>,
-    keys: HashMap<String, (usize, usize)>,
+    text: Arc<str>,
+    positions: OnceLock<Positions>,
     overridden: Vec<String>,
 }
 
+#[derive(Clone, Debug, Default)]
+struct Positions {
+    values: HashMap<String, (usize, usize)>,
+    keys: HashMap<String, (usize, usize)>,
+}
+
 impl SourceMap {
+    /// The map of `text`, named `file` in locations.
+    pub fn new(file: &str, text: &str) -> Self {
+        Self {
+            file: file.to_string(),
+            text: Arc::from(text),
+            positions: OnceLock::new(),
+            overridden: Vec::new(),
+        }
+    }
+
+    fn positions(&self) -> &Positions {
+        self.positions.get_or_init(|| {
+            let mut builder = MapBuilder {
+                map: Positions::default(),
+                stack: Vec::new(),
+            };
+            let _ = Parser::new_from_str(&self.text).load(&mut builder, false);
+            builder.map
+        })
+    }
+
     /// The file name this map belongs to.
     pub fn file(&self) -> &str {
         &self.file
@@ -42,7 +73,8 @@ impl SourceMap {
         }
         let mut p = path.to_string();
         loop {
-            if let Some(&(l, c)) = self.values.get(&p).or_else(|| self.keys.get(&p)) {
+            let pos = self.positions();
+            if let Some(&(l, c)) = pos.values.get(&p).or_else(|| pos.keys.get(&p)) {
                 location.line = Some(l);
                 location.column = Some(c);
                 return location;
@@ -56,7 +88,7 @@ impl SourceMap {
 
     /// Where the key of `path` was written (for "this key is unknown" errors).
     pub fn locate_key(&self, path: &str) -> Location {
-        match self.keys.get(path) {
+        match self.positions().keys.get(path) {
             Some(&(l, c)) => Location {
                 file: self.file.clone(),
                 line: Some(l),
@@ -74,7 +106,7 @@ enum Frame {
 }
 
 struct MapBuilder {
-    map: SourceMap,
+    map: Positions,
     stack: Vec<Frame>,
 }
 
@@ -142,17 +174,9 @@ impl MarkedEventReceiver for MapBuilder {
     }
 }
 
-/// Builds the source map of a YAML text (empty if the text does not scan).
+/// The source map of a YAML text (empty if the text does not scan).
 pub fn source_map(file: &str, text: &str) -> SourceMap {
-    let mut builder = MapBuilder {
-        map: SourceMap {
-            file: file.to_string(),
-            ..Default::default()
-        },
-        stack: Vec::new(),
-    };
-    let _ = Parser::new_from_str(text).load(&mut builder, false);
-    builder.map
+    SourceMap::new(file, text)
 }
 
 /// A problem read from a file, with its source map.
@@ -180,7 +204,7 @@ pub fn parse_problem(
     overrides: &[String],
 ) -> Result<LoadedProblem, SetupError> {
     let mut source = source_map(file, text);
-    let mut value: Value = serde_yaml::from_str(text).map_err(|e| {
+    let syntax = |e: serde_yaml::Error| {
         let (line, column) = e
             .location()
             .map(|l| (Some(l.line()), Some(l.column())))
@@ -194,7 +218,20 @@ pub fn parse_problem(
             },
             message: format!("YAML syntax error: {}", strip_location(&e.to_string())),
         }
-    })?;
+    };
+    if overrides.is_empty() {
+        // straight from the text: no intermediate value tree
+        let spec = serde_path_to_error::deserialize(serde_yaml::Deserializer::from_str(text))
+            .map_err(|e| {
+                // a type error may hide a scanner error further on: report the syntax first
+                match serde_yaml::from_str::<Value>(text) {
+                    Err(scan) => syntax(scan),
+                    Ok(_) => spec_error(e, &source, syntax),
+                }
+            })?;
+        return Ok(LoadedProblem { spec, source });
+    }
+    let mut value: Value = serde_yaml::from_str(text).map_err(syntax)?;
     for o in overrides {
         let path = apply_override(&mut value, o).map_err(|message| SetupError::Invalid {
             location: Location {
@@ -219,11 +256,30 @@ fn strip_location(message: &str) -> String {
 
 fn deserialize_spec(value: Value, source: &SourceMap) -> Result<ProblemSpec, SetupError> {
     serde_path_to_error::deserialize::<_, ProblemSpec>(value).map_err(|e| {
-        let path = e.path().to_string();
-        let path = if path == "." { String::new() } else { path };
-        let message = strip_location(&e.inner().to_string());
-        serde_message_to_error(&path, &message, source)
+        spec_error(e, source, |e| {
+            serde_message_to_error("", &e.to_string(), source)
+        })
     })
+}
+
+/// A deserialization error: an unknown name gets its suggestions at its path; a scanner error
+/// (no path) is a syntax error.
+fn spec_error(
+    e: serde_path_to_error::Error<serde_yaml::Error>,
+    source: &SourceMap,
+    syntax: impl FnOnce(serde_yaml::Error) -> SetupError,
+) -> SetupError {
+    let path = e.path().to_string();
+    let path = if path == "." { String::new() } else { path };
+    let mut message = strip_location(&e.inner().to_string());
+    if let Some(rest) = message.strip_prefix(&format!("{path}: ")) {
+        message = rest.to_string();
+    }
+    let unknown = message.starts_with("unknown field") || message.starts_with("unknown variant");
+    if path.is_empty() && !unknown && e.inner().location().is_some() {
+        return syntax(e.into_inner());
+    }
+    serde_message_to_error(&path, &message, source)
 }
 
 /// Turns serde's "unknown field/variant `x`, expected one of `a`, `b`" into an error with a

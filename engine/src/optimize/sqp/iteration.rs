@@ -3,10 +3,12 @@
 
 use super::line_search::{self, Outcome, Search};
 use super::problem::{Counter, RowKind, Values};
-use super::{qp, SqpSettings, State};
+use super::{qp, qp_dense, QpSolver, SqpSettings, State};
 use crate::nlp::Nlp;
 use crate::optimize::{IterationRecord, Point, Status, StepOutcome};
 
+/// Largest variable count for which `auto` uses the dense QP solver.
+const DENSE_QP_LIMIT: usize = 200;
 /// Elastic-mode penalty, relative to `max(1, ‖∇f̃‖∞)`.
 const ELASTIC_PENALTY: f64 = 1e4;
 /// Relative reduction of the linearized violation under which an elastic step is "no progress".
@@ -101,6 +103,16 @@ impl State {
             lower: &lower,
             upper: &upper,
         };
+        let dense = match self.qp_solver {
+            QpSolver::Auto => self.problem.n <= DENSE_QP_LIMIT,
+            QpSolver::Dense => true,
+            QpSolver::Clarabel => false,
+        };
+        if dense {
+            if let Ok(step) = qp_dense::solve(&data) {
+                return Ok(step);
+            }
+        }
         let plain = match qp::solve(&data, None) {
             Ok(step) => return Ok(step),
             Err(e) => e,

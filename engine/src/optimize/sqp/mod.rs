@@ -19,13 +19,14 @@ mod kkt;
 mod line_search;
 mod problem;
 mod qp;
+mod qp_dense;
 mod settings;
 #[cfg(test)]
 pub(crate) mod test_problems;
 #[cfg(test)]
 mod tests;
 
-pub use settings::SqpSettings;
+pub use settings::{QpSolver, SqpSettings};
 
 use super::{IterationRecord, Optimizer, OptimizerError, Point, Status, StepOutcome};
 use crate::nlp::Nlp;
@@ -41,6 +42,8 @@ pub struct Sqp {
 
 /// Everything that lives between iterations.
 struct State {
+    /// Which QP solver the subproblems use.
+    qp_solver: QpSolver,
     problem: Scaled,
     current: Values,
     derivatives: Derivatives,
@@ -113,6 +116,7 @@ impl Optimizer for Sqp {
         let lambda = vec![0.0; problem.m];
         let optimality = problem.stationarity(&current.xs, &derivatives, &lambda);
         let state = State {
+            qp_solver: self.settings.qp_solver,
             best: problem.point(&current),
             bfgs: Bfgs::new(problem.n, self.settings.bfgs_damping),
             mu: 0.0,

@@ -20,6 +20,25 @@ pub struct SqpSettings {
     pub bfgs_damping: f64,
     /// Whether the caller should print the iteration table (stored, not used by the optimizer).
     pub print: bool,
+    /// QP subproblem solver: `auto` (dense active set up to 200 variables, Clarabel beyond and
+    /// as the fallback), `dense`, or `clarabel`.
+    pub qp_solver: QpSolver,
+}
+
+/// The solver of the QP subproblems.
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum QpSolver {
+    /// Dense Goldfarb–Idnani for small problems, Clarabel otherwise; Clarabel whenever the dense
+    /// solve fails (infeasible or degenerate linearization, elastic mode).
+    #[default]
+    Auto,
+    /// Dense Goldfarb–Idnani first whatever the size, Clarabel as the fallback.
+    Dense,
+    /// Clarabel only.
+    Clarabel,
 }
 
 impl Default for SqpSettings {
@@ -32,6 +51,7 @@ impl Default for SqpSettings {
             armijo: 1e-4,
             bfgs_damping: 0.2,
             print: true,
+            qp_solver: QpSolver::Auto,
         }
     }
 }
