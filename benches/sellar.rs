@@ -85,5 +85,18 @@ fn mdf(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, mda, totals, mdf);
+fn mdf_run_only(c: &mut Criterion) {
+    let rel = "sellar/mdf.yaml";
+    let text = std::fs::read_to_string(path(rel)).unwrap();
+    let registry = solstice_components::registry();
+    c.bench_function("mdf_gauss_seidel_run_only", |b| {
+        b.iter_batched(
+            || Problem::from_text(rel, &text, &[], &registry).unwrap(),
+            |mut p| black_box(p.run(&RunOptions::default())),
+            criterion::BatchSize::SmallInput,
+        )
+    });
+}
+
+criterion_group!(benches, mda, totals, mdf, mdf_run_only);
 criterion_main!(benches);

@@ -16,6 +16,27 @@ fn schema_file_is_current() {
 }
 
 #[test]
+fn every_problem_validates_against_the_schema() {
+    let path = format!("{}/schemas/problem.schema.json", env!("CARGO_MANIFEST_DIR"));
+    let schema: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let validator = jsonschema::validator_for(&schema).expect("the schema compiles");
+    for rel in common::all_problems() {
+        let file = common::problem_path(&rel);
+        let text = std::fs::read_to_string(&file).unwrap();
+        let value = solstice_engine::yaml::to_json(&file, &text).unwrap();
+        let errors: Vec<String> = validator
+            .iter_errors(&value)
+            .map(|e| format!("{} at {}", e, e.instance_path()))
+            .collect();
+        assert!(errors.is_empty(), "{rel}: {errors:#?}");
+    }
+    // and the schema rejects what the loader rejects
+    let bad = serde_json::json!({ "name": "x", "components": [], "driverr": {} });
+    assert!(!validator.is_valid(&bad));
+}
+
+#[test]
 fn every_problem_loads_and_runs() {
     let all = common::all_problems();
     assert!(all.len() >= 4, "{all:?}");

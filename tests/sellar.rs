@@ -81,3 +81,33 @@ fn mdf_optimum_in_both_totals_modes() {
         assert!((r.objective.unwrap().value - F_OPT).abs() < 1e-6, "{mode}");
     }
 }
+
+#[test]
+fn an_unconverged_block_is_a_status_with_its_history() {
+    let r = common::run("sellar/mda.yaml", &["coupling.solver.max_iterations=3"]);
+    assert_eq!(r.status, "max_iterations");
+    let block = &r.metrics["blocks"][0];
+    assert_eq!(block["converged"], false);
+    let history = block["residual_history"].as_array().unwrap();
+    assert_eq!(history.len(), 3);
+    // Gauss–Seidel on Sellar contracts: the residual falls every sweep
+    let h: Vec<f64> = history.iter().map(|v| v.as_f64().unwrap()).collect();
+    assert!(h[2] < h[1] && h[1] < h[0], "{h:?}");
+}
+
+#[test]
+fn check_partials_passes_on_every_problem() {
+    let bin = env!("CARGO_BIN_EXE_solstice");
+    for rel in common::all_problems() {
+        let out = std::process::Command::new(bin)
+            .args(["check-partials", &common::problem_path(&rel)])
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success(), "{rel}:\n{stdout}");
+        assert!(
+            stdout.contains(" ok") && !stdout.contains("FAIL"),
+            "{rel}:\n{stdout}"
+        );
+    }
+}

@@ -247,6 +247,26 @@ pub fn parse_problem(
     Ok(LoadedProblem { spec, source })
 }
 
+/// The YAML text as a JSON value (for validating problem files against the JSON Schema).
+pub fn to_json(file: &str, text: &str) -> Result<serde_json::Value, SetupError> {
+    let value: Value = serde_yaml::from_str(text).map_err(|e| SetupError::Syntax {
+        location: Location {
+            file: file.to_string(),
+            line: e.location().map(|l| l.line()),
+            column: e.location().map(|l| l.column()),
+            path: String::new(),
+        },
+        message: format!("YAML syntax error: {}", strip_location(&e.to_string())),
+    })?;
+    serde_json::to_value(value).map_err(|e| SetupError::Syntax {
+        location: Location {
+            file: file.to_string(),
+            ..Default::default()
+        },
+        message: format!("the YAML has no JSON equivalent: {e}"),
+    })
+}
+
 fn strip_location(message: &str) -> String {
     match message.find(" at line ") {
         Some(i) => message[..i].to_string(),
