@@ -39,7 +39,19 @@ impl NlpScaling {
     }
 }
 
-/// A nonlinear program with a sparse constraint Jacobian.
+/// Multipliers of a previous solve, for a warm start.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Duals {
+    /// Constraint multipliers, length m.
+    pub lambda: Vec<f64>,
+    /// Lower-bound multipliers of x (≥ 0), length n.
+    pub z_lower: Vec<f64>,
+    /// Upper-bound multipliers of x (≥ 0), length n.
+    pub z_upper: Vec<f64>,
+}
+
+/// A nonlinear program with a sparse constraint Jacobian and, optionally, a sparse Hessian of
+/// the Lagrangian `σ ∇²f + Σ λᵢ ∇²gᵢ`.
 pub trait Nlp {
     /// Number of variables `n`.
     fn num_variables(&self) -> usize;
@@ -65,6 +77,25 @@ pub trait Nlp {
     fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>);
     /// The Jacobian's values at x, in the order of [`Nlp::jacobian_structure`].
     fn jacobian_values(&mut self, x: &[f64], values: &mut [f64]) -> Result<(), EvalError>;
+    /// The Hessian of the Lagrangian's nonzeros in the lower triangle (row ≥ column), or `None`
+    /// when the problem has no exact second derivatives (optimizers then use quasi-Newton).
+    fn hessian_structure(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        None
+    }
+    /// Values of `σ ∇²f(x) + Σ λᵢ ∇²gᵢ(x)` in the order of [`Nlp::hessian_structure`].
+    fn hessian_values(
+        &mut self,
+        _x: &[f64],
+        _objective_factor: f64,
+        _lambda: &[f64],
+        _values: &mut [f64],
+    ) -> Result<(), EvalError> {
+        Err(EvalError::new("", "this problem has no exact Hessian"))
+    }
+    /// Multipliers to warm-start from, if the problem keeps them.
+    fn initial_duals(&self) -> Option<Duals> {
+        None
+    }
     /// Names of the variables (for tables and reports); defaults to `x[i]`.
     fn variable_names(&self) -> Vec<String> {
         (0..self.num_variables())

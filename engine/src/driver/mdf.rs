@@ -6,8 +6,8 @@ use super::{Problem, RunOptions, Targets};
 use crate::error::EvalError;
 use crate::model::{BlockReport, Model};
 use crate::nlp::{Nlp, NlpScaling};
-use crate::optimize::{self, IterationTable, Observer, SilentObserver, Sqp};
-use crate::spec::{OptimizerSpec, TotalsMode};
+use crate::optimize::{self, IterationTable, Observer, SilentObserver};
+use crate::spec::TotalsMode;
 use crate::totals::Totals;
 use serde_json::json;
 
@@ -293,9 +293,7 @@ pub(super) fn base_report(
     message: String,
 ) -> Report {
     let core = &problem.model.core;
-    let tol = match &problem.spec.optimizer {
-        OptimizerSpec::Sqp(s) => s.constraint_tolerance,
-    };
+    let tol = problem.spec.optimizer.constraint_tolerance();
     let t = &problem.targets;
     let objective = t.objective.as_ref().map(|o| ObjectiveReport {
         name: o.name.clone(),
@@ -362,22 +360,23 @@ pub(super) fn base_report(
 
 /// Runs the MDF optimization.
 pub fn run(problem: &mut Problem, mode: TotalsMode, options: &RunOptions) -> Report {
-    let OptimizerSpec::Sqp(settings) = problem.spec.optimizer.clone();
-    let mut optimizer = Sqp::new(settings.clone());
+    let spec = problem.spec.optimizer.clone();
+    let mut optimizer = spec.build();
+    let name = spec.name();
     let targets = problem.targets.clone();
     let mut nlp = match MdfProblem::new(&mut problem.model, &targets, mode) {
         Ok(n) => n,
-        Err(e) => return base_report(problem, "sqp", "failed", e),
+        Err(e) => return base_report(problem, name, "failed", e),
     };
     let mut table;
     let mut silent = SilentObserver;
-    let observer: &mut dyn Observer = if options.verbose && settings.print {
+    let observer: &mut dyn Observer = if options.verbose && spec.print() {
         table = IterationTable::stdout();
         &mut table
     } else {
         &mut silent
     };
-    let result = optimize::run(&mut optimizer, &mut nlp, observer);
+    let result = optimize::run(optimizer.as_mut(), &mut nlp, observer);
     // leave the model at the reported point
     let x = result.point.x.clone();
     let _ = nlp.objective(&x);
@@ -396,7 +395,7 @@ pub fn run(problem: &mut Problem, mode: TotalsMode, options: &RunOptions) -> Rep
             message = format!("{message}; last evaluation error: {e}");
         }
     }
-    let mut report = base_report(problem, "sqp", result.status.as_str(), message);
+    let mut report = base_report(problem, name, result.status.as_str(), message);
     report.iterations = result.iterations;
     report.counts.model_evaluations = evals;
     report.counts.linearizations = lins;

@@ -140,9 +140,24 @@ pub fn run(
     let mut message = format!("reached the iteration limit ({limit})");
     let mut iterations = 0;
     while iterations < limit {
-        let outcome = optimizer.step(nlp);
+        let mut inner = Vec::new();
+        let outcome = optimizer.step_observed(nlp, &mut |record| {
+            observer.observe(name, &record);
+            inner.push(record);
+        });
+        history.append(&mut inner);
         iterations += 1;
         match outcome {
+            StepOutcome::Concluded {
+                status: s,
+                message: m,
+                iterations: taken,
+            } => {
+                status = s;
+                message = m;
+                iterations = taken;
+                break;
+            }
             StepOutcome::Continue(record) => {
                 observer.observe(name, &record);
                 history.push(record);

@@ -5,10 +5,12 @@
 //! observers and the history live in one place, [`run`].
 
 mod executor;
+mod ipm;
 mod sqp;
 
 pub use executor::{run, IterationTable, Observer, SilentObserver};
-pub use sqp::{Sqp, SqpSettings};
+pub use ipm::{HessianMode, Ipm, IpmSettings};
+pub use sqp::{QpSolver, Sqp, SqpSettings};
 
 use serde::Serialize;
 
@@ -63,6 +65,16 @@ pub enum StepOutcome {
     Continue(IterationRecord),
     /// The optimizer stopped with this status after this iteration.
     Finished(Status, IterationRecord, String),
+    /// The optimizer ran to its end within this step (an interior-point solve that is not
+    /// steppable from outside), having reported each iteration through the step's observer.
+    Concluded {
+        /// How it ended.
+        status: Status,
+        /// Why, in words.
+        message: String,
+        /// Major iterations taken.
+        iterations: usize,
+    },
 }
 
 /// A point of the problem with its values.
@@ -121,6 +133,15 @@ pub trait Optimizer {
     fn start(&mut self, nlp: &mut dyn crate::nlp::Nlp) -> Result<IterationRecord, OptimizerError>;
     /// Takes one major iteration.
     fn step(&mut self, nlp: &mut dyn crate::nlp::Nlp) -> StepOutcome;
+    /// Takes a step, reporting any iterations it makes inside to `observe` (for optimizers whose
+    /// step runs many iterations). The default is [`Optimizer::step`].
+    fn step_observed(
+        &mut self,
+        nlp: &mut dyn crate::nlp::Nlp,
+        _observe: &mut dyn FnMut(IterationRecord),
+    ) -> StepOutcome {
+        self.step(nlp)
+    }
     /// The best point found so far (feasible points first, then lowest objective).
     fn best_point(&self) -> Point;
     /// The current multiplier estimates of the constraints.

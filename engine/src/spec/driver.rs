@@ -1,6 +1,6 @@
 //! Driver (coupling strategy) and optimizer selection.
 
-use crate::optimize::SqpSettings;
+use crate::optimize::{IpmSettings, SqpSettings};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -48,6 +48,8 @@ pub enum TotalsMode {
 pub enum OptimizerSpec {
     /// SLSQP-class sequential quadratic programming (small dense problems).
     Sqp(SqpSettings),
+    /// Sparse primal-dual interior point (pounce, an IPOPT port), for large sparse problems.
+    Ipm(IpmSettings),
 }
 
 impl Default for OptimizerSpec {
@@ -61,6 +63,31 @@ impl OptimizerSpec {
     pub fn name(&self) -> &'static str {
         match self {
             OptimizerSpec::Sqp(_) => "sqp",
+            OptimizerSpec::Ipm(_) => "ipm",
+        }
+    }
+
+    /// The constraint tolerance the optimizer works to.
+    pub fn constraint_tolerance(&self) -> f64 {
+        match self {
+            OptimizerSpec::Sqp(s) => s.constraint_tolerance,
+            OptimizerSpec::Ipm(s) => s.constraint_tolerance,
+        }
+    }
+
+    /// Whether the caller should print the iteration table.
+    pub fn print(&self) -> bool {
+        match self {
+            OptimizerSpec::Sqp(s) => s.print,
+            OptimizerSpec::Ipm(s) => s.print,
+        }
+    }
+
+    /// A fresh optimizer of this kind.
+    pub fn build(&self) -> Box<dyn crate::optimize::Optimizer> {
+        match self {
+            OptimizerSpec::Sqp(s) => Box::new(crate::optimize::Sqp::new(s.clone())),
+            OptimizerSpec::Ipm(s) => Box::new(crate::optimize::Ipm::new(s.clone())),
         }
     }
 }

@@ -53,6 +53,24 @@ pub struct ProblemSpec {
     /// Extra variables to record in the report.
     #[serde(default)]
     pub outputs: Vec<String>,
+    /// Facts about the problem for tests and reports (published optimum, source).
+    #[serde(default)]
+    pub metadata: Metadata,
+}
+
+/// Facts about a problem: where it comes from and its published solution.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Metadata {
+    /// The published optimal objective value.
+    #[serde(default)]
+    pub known_optimum: Option<f64>,
+    /// The published optimal point, by design-variable name.
+    #[serde(default)]
+    pub known_solution: IndexMap<String, Values>,
+    /// Where the problem and its solution are published.
+    #[serde(default)]
+    pub reference: String,
 }
 
 /// One component: a registered type with its options.

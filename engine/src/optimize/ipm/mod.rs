@@ -1,0 +1,269 @@
+//! Optimizer `ipm`: a sparse primal-dual interior-point method for large NLPs, by pounce-rs, a
+//! pure-Rust port of IPOPT (its filter line search, barrier updates, restoration phase and sparse
+//! symmetric indefinite KKT factorization), behind the engine's [`Optimizer`] trait.
+//!
+//! The algorithm is not written here, by design: pounce reproduces IPOPT's iteration counts on
+//! the HS and collocation problems measured for this project (see ../shared/peers/nlp/figures.md).
+//! This module poses the engine's [`Nlp`] as pounce's TNLP (bounds, sparse Jacobian, sparse
+//! Hessian of the Lagrangian or limited-memory BFGS, user scaling, warm-start multipliers),
+//! streams each iteration to the engine's observer, and maps IPOPT's return codes onto the
+//! engine's [`Status`].
+
+mod bridge;
+mod settings;
+
+pub use settings::{HessianMode, IpmSettings};
+
+use super::{IterationRecord, Optimizer, OptimizerError, Point, Status, StepOutcome};
+use crate::nlp::{Duals, Nlp};
+use bridge::Bridge;
+use pounce_rs::{ApplicationReturnStatus, IpoptApplication, TNLP};
+use std::cell::RefCell;
+use std::rc::Rc;
+
+/// The interior-point optimizer.
+#[derive(Debug, Default)]
+pub struct Ipm {
+    settings: IpmSettings,
+    point: Option<Point>,
+    multipliers: Vec<f64>,
+    duals: Option<Duals>,
+    counts: (usize, usize),
+}
+
+impl Ipm {
+    /// An optimizer with these settings (validated when it starts).
+    pub fn new(settings: IpmSettings) -> Self {
+        Self {
+            settings,
+            ..Default::default()
+        }
+    }
+
+    /// The multipliers of the last solve (constraint and bound), for warm-starting the next.
+    pub fn duals(&self) -> Option<&Duals> {
+        self.duals.as_ref()
+    }
+
+    fn configure(
+        &self,
+        app: &mut IpoptApplication,
+        exact: bool,
+        scaled: bool,
+    ) -> Result<(), String> {
+        let s = &self.settings;
+        let o = app.options_mut();
+        let fail = |tag: &str, e: &dyn std::fmt::Debug| format!("ipm option `{tag}`: {e:?}");
+        let num =
+            |o: &mut pounce_rs::pounce_common::options_list::OptionsList, tag: &str, v: f64| {
+                o.set_numeric_value(tag, v, true, false)
+                    .map(|_| ())
+                    .map_err(|e| fail(tag, &e))
+            };
+        num(o, "tol", s.tolerance)?;
+        num(o, "constr_viol_tol", s.constraint_tolerance)?;
+        o.set_integer_value(
+            "max_iter",
+            s.max_iterations.min(i32::MAX as usize) as i32,
+            true,
+            false,
+        )
+        .map_err(|e| fail("max_iter", &e))?;
+        o.set_integer_value("print_level", s.print_level, true, false)
+            .map_err(|e| fail("print_level", &e))?;
+        o.set_string_value("mu_strategy", &s.mu_strategy, true, false)
+            .map_err(|e| fail("mu_strategy", &e))?;
+        if !exact {
+            o.set_string_value("hessian_approximation", "limited-memory", true, false)
+                .map_err(|e| fail("hessian_approximation", &e))?;
+        }
+        if s.warm_start {
+            o.set_string_value("warm_start_init_point", "yes", true, false)
+                .map_err(|e| fail("warm_start_init_point", &e))?;
+        }
+        if scaled {
+            o.set_string_value("nlp_scaling_method", "user-scaling", true, false)
+                .map_err(|e| fail("nlp_scaling_method", &e))?;
+        }
+        for (tag, v) in &s.options {
+            let r = match v {
+                serde_json::Value::String(text) => o.set_string_value(tag, text, true, false),
+                serde_json::Value::Number(x) if x.is_i64() => {
+                    o.set_integer_value(tag, x.as_i64().unwrap_or(0) as i32, true, false)
+                }
+                serde_json::Value::Number(x) => {
+                    o.set_numeric_value(tag, x.as_f64().unwrap_or(f64::NAN), true, false)
+                }
+                other => return Err(format!("ipm option `{tag}`: unusable value {other}")),
+            };
+            r.map_err(|e| fail(tag, &e))?;
+        }
+        Ok(())
+    }
+}
+
+fn violation(nlp: &dyn Nlp, x: &[f64], g: &[f64]) -> f64 {
+    let (xl, xu) = nlp.variable_bounds();
+    let (gl, gu) = nlp.constraint_bounds();
+    let over = |v: f64, l: f64, u: f64| (l - v).max(v - u).max(0.0);
+    let vx = x
+        .iter()
+        .zip(xl.iter().zip(&xu))
+        .map(|(&v, (&l, &u))| over(v, l, u));
+    let vg = g
+        .iter()
+        .zip(gl.iter().zip(&gu))
+        .map(|(&v, (&l, &u))| over(v, l, u));
+    vx.chain(vg).fold(0.0, f64::max)
+}
+
+fn status_of(code: ApplicationReturnStatus) -> Status {
+    use ApplicationReturnStatus as A;
+    match code {
+        A::SolveSucceeded | A::SolvedToAcceptableLevel => Status::Converged,
+        A::MaximumIterationsExceeded | A::MaximumCpuTimeExceeded | A::MaximumWallTimeExceeded => {
+            Status::MaxIterations
+        }
+        A::InfeasibleProblemDetected => Status::Infeasible,
+        _ => Status::Failed,
+    }
+}
+
+impl Optimizer for Ipm {
+    fn name(&self) -> &'static str {
+        "ipm"
+    }
+
+    fn max_iterations(&self) -> usize {
+        self.settings.max_iterations
+    }
+
+    fn start(&mut self, nlp: &mut dyn Nlp) -> Result<IterationRecord, OptimizerError> {
+        self.settings
+            .validate()
+            .map_err(|e| OptimizerError::Unsupported(format!("invalid ipm settings: {e}")))?;
+        if matches!(self.settings.hessian, HessianMode::Exact) && nlp.hessian_structure().is_none()
+        {
+            return Err(OptimizerError::Unsupported(
+                "ipm: `hessian: exact` was asked for, but this problem has no exact Hessian".into(),
+            ));
+        }
+        let x = nlp.initial_point();
+        let objective = nlp.objective(&x)?;
+        let mut g = vec![0.0; nlp.num_constraints()];
+        nlp.constraints(&x, &mut g)?;
+        self.counts = (1, 0);
+        let max_violation = violation(nlp, &x, &g);
+        self.multipliers = vec![0.0; g.len()];
+        self.point = Some(Point {
+            x,
+            objective,
+            constraints: g,
+            max_violation,
+        });
+        Ok(IterationRecord {
+            iteration: 0,
+            objective,
+            max_violation,
+            optimality: f64::NAN,
+            step_norm: 0.0,
+            alpha: 0.0,
+        })
+    }
+
+    fn step(&mut self, nlp: &mut dyn Nlp) -> StepOutcome {
+        self.step_observed(nlp, &mut |_| {})
+    }
+
+    fn step_observed(
+        &mut self,
+        nlp: &mut dyn Nlp,
+        observe: &mut dyn FnMut(IterationRecord),
+    ) -> StepOutcome {
+        let exact = match self.settings.hessian {
+            HessianMode::LimitedMemory => false,
+            _ => nlp.hessian_structure().is_some(),
+        };
+        // iteration 0 was reported by `start`
+        let mut forward = |r: IterationRecord| {
+            if r.iteration > 0 {
+                observe(r)
+            }
+        };
+        // SAFETY: `detach` is called below, before `nlp` and `forward` are used again or dropped.
+        let bridge = unsafe { Bridge::attach(nlp, &mut forward, exact, self.settings.warm_start) };
+        let scaled = bridge.scaled();
+        let has_hessian = bridge.has_hessian();
+        let shared = Rc::new(RefCell::new(bridge));
+        let mut app = IpoptApplication::new();
+        let setup = app
+            .initialize()
+            .map_err(|e| format!("ipm: the solver did not initialize: {e:?}"))
+            .and_then(|_| self.configure(&mut app, has_hessian, scaled));
+        let code = match setup {
+            Ok(()) => Some(app.optimize_tnlp(Rc::clone(&shared) as Rc<RefCell<dyn TNLP>>)),
+            Err(e) => {
+                shared.borrow_mut().detach();
+                return StepOutcome::Concluded {
+                    status: Status::Failed,
+                    message: e,
+                    iterations: 0,
+                };
+            }
+        };
+        drop(app);
+        let mut bridge = shared.borrow_mut();
+        bridge.detach();
+        self.counts.0 += bridge.function_evaluations;
+        self.counts.1 += bridge.gradient_evaluations;
+        let code = code.unwrap_or(ApplicationReturnStatus::InternalError);
+        let mut message = format!("ipm: {code:?} after {} iterations", bridge.iterations);
+        if let (Some(e), false) = (
+            &bridge.last_error,
+            matches!(code, ApplicationReturnStatus::SolveSucceeded),
+        ) {
+            message = format!("{message}; last evaluation error: {e}");
+        }
+        let iterations = bridge.iterations;
+        if let Some(f) = bridge.final_iterate.take() {
+            let max_violation = violation(nlp, &f.x, &f.g);
+            self.multipliers = f.lambda.clone();
+            self.duals = Some(Duals {
+                lambda: f.lambda,
+                z_lower: f.z_lower,
+                z_upper: f.z_upper,
+            });
+            self.point = Some(Point {
+                x: f.x,
+                objective: f.objective,
+                constraints: f.g,
+                max_violation,
+            });
+        }
+        StepOutcome::Concluded {
+            status: status_of(code),
+            message,
+            iterations,
+        }
+    }
+
+    fn best_point(&self) -> Point {
+        self.point.clone().unwrap_or(Point {
+            x: Vec::new(),
+            objective: f64::NAN,
+            constraints: Vec::new(),
+            max_violation: f64::NAN,
+        })
+    }
+
+    fn multipliers(&self) -> Vec<f64> {
+        self.multipliers.clone()
+    }
+
+    fn evaluation_counts(&self) -> (usize, usize) {
+        self.counts
+    }
+}
+
+#[cfg(test)]
+mod tests;

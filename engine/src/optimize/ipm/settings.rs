@@ -1,0 +1,89 @@
+//! Settings of the interior-point optimizer, as the YAML spells them.
+
+use indexmap::IndexMap;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// Where the Hessian of the Lagrangian comes from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum HessianMode {
+    /// Exact when the problem provides it, limited-memory BFGS otherwise.
+    #[default]
+    Auto,
+    /// Exact; an error if the problem has none.
+    Exact,
+    /// Limited-memory BFGS.
+    LimitedMemory,
+}
+
+/// Settings of [`Ipm`](super::Ipm). Every field has a default; unknown keys are rejected.
+#[derive(Clone, Debug, PartialEq, Deserialize, Serialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct IpmSettings {
+    /// Iteration limit.
+    pub max_iterations: usize,
+    /// Convergence tolerance on the scaled NLP error (IPOPT's `tol`).
+    pub tolerance: f64,
+    /// Largest acceptable constraint violation, absolute, unscaled (IPOPT's `constr_viol_tol`).
+    pub constraint_tolerance: f64,
+    /// Hessian source.
+    pub hessian: HessianMode,
+    /// Barrier update: `monotone` (Fiacco–McCormick) or `adaptive`.
+    pub mu_strategy: String,
+    /// Start from the problem's multipliers when it keeps them (IPOPT's `warm_start_init_point`).
+    pub warm_start: bool,
+    /// The solver's own console output level (0 = silent; 5 = IPOPT's usual table).
+    pub print_level: i32,
+    /// Whether the caller should print the engine's iteration table.
+    pub print: bool,
+    /// Further IPOPT options by name (numbers, integers or strings), passed through unchanged.
+    pub options: IndexMap<String, serde_json::Value>,
+}
+
+impl Default for IpmSettings {
+    fn default() -> Self {
+        Self {
+            max_iterations: 3000,
+            tolerance: 1e-8,
+            constraint_tolerance: 1e-8,
+            hessian: HessianMode::Auto,
+            mu_strategy: "monotone".into(),
+            warm_start: false,
+            print_level: 0,
+            print: true,
+            options: IndexMap::new(),
+        }
+    }
+}
+
+impl IpmSettings {
+    /// Checks that every value is usable; the message names the field and what was found.
+    pub fn validate(&self) -> Result<(), String> {
+        for (name, v) in [
+            ("tolerance", self.tolerance),
+            ("constraint_tolerance", self.constraint_tolerance),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("{name} must be positive and finite, found {v}"));
+            }
+        }
+        if self.max_iterations == 0 {
+            return Err("max_iterations must be at least 1, found 0".into());
+        }
+        if !matches!(self.mu_strategy.as_str(), "monotone" | "adaptive") {
+            return Err(format!(
+                "mu_strategy must be `monotone` or `adaptive`, found `{}`",
+                self.mu_strategy
+            ));
+        }
+        for (k, v) in &self.options {
+            if !(v.is_number() || v.is_string()) {
+                return Err(format!(
+                    "option `{k}` must be a number or a string, found {v}"
+                ));
+            }
+        }
+        Ok(())
+    }
+}

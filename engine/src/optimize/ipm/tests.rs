@@ -1,0 +1,208 @@
+//! The interior-point optimizer on small published problems: exact Hessians and limited-memory.
+
+use super::*;
+use crate::error::EvalError;
+use crate::optimize::{run, SilentObserver};
+
+/// Hock–Schittkowski 71 with its exact Hessian: f* = 17.0140173 at
+/// (1, 4.7429994, 3.8211503, 1.3794082) (Hock & Schittkowski 1981).
+struct Hs071;
+
+impl Nlp for Hs071 {
+    fn num_variables(&self) -> usize {
+        4
+    }
+    fn num_constraints(&self) -> usize {
+        2
+    }
+    fn variable_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![1.0; 4], vec![5.0; 4])
+    }
+    fn constraint_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![25.0, 40.0], vec![f64::INFINITY, 40.0])
+    }
+    fn initial_point(&self) -> Vec<f64> {
+        vec![1.0, 5.0, 5.0, 1.0]
+    }
+    fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
+        Ok(x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2])
+    }
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        g[0] = x[3] * (2.0 * x[0] + x[1] + x[2]);
+        g[1] = x[0] * x[3];
+        g[2] = x[0] * x[3] + 1.0;
+        g[3] = x[0] * (x[0] + x[1] + x[2]);
+        Ok(())
+    }
+    fn constraints(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        g[0] = x[0] * x[1] * x[2] * x[3];
+        g[1] = x.iter().map(|v| v * v).sum();
+        Ok(())
+    }
+    fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
+        (vec![0, 0, 0, 0, 1, 1, 1, 1], vec![0, 1, 2, 3, 0, 1, 2, 3])
+    }
+    fn jacobian_values(&mut self, x: &[f64], v: &mut [f64]) -> Result<(), EvalError> {
+        v.copy_from_slice(&[
+            x[1] * x[2] * x[3],
+            x[0] * x[2] * x[3],
+            x[0] * x[1] * x[3],
+            x[0] * x[1] * x[2],
+            2.0 * x[0],
+            2.0 * x[1],
+            2.0 * x[2],
+            2.0 * x[3],
+        ]);
+        Ok(())
+    }
+    fn hessian_structure(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        let mut rows = Vec::new();
+        let mut cols = Vec::new();
+        for i in 0..4 {
+            for j in 0..=i {
+                rows.push(i);
+                cols.push(j);
+            }
+        }
+        Some((rows, cols))
+    }
+    fn hessian_values(
+        &mut self,
+        x: &[f64],
+        of: f64,
+        l: &[f64],
+        v: &mut [f64],
+    ) -> Result<(), EvalError> {
+        // lower triangle, row by row: (0,0) (1,0) (1,1) (2,0) (2,1) (2,2) (3,0) (3,1) (3,2) (3,3)
+        v.copy_from_slice(&[
+            of * 2.0 * x[3] + l[1] * 2.0,
+            of * x[3] + l[0] * x[2] * x[3],
+            l[1] * 2.0,
+            of * x[3] + l[0] * x[1] * x[3],
+            l[0] * x[0] * x[3],
+            l[1] * 2.0,
+            of * (2.0 * x[0] + x[1] + x[2]) + l[0] * x[1] * x[2],
+            of * x[0] + l[0] * x[0] * x[2],
+            of * x[0] + l[0] * x[0] * x[1],
+            l[1] * 2.0,
+        ]);
+        Ok(())
+    }
+}
+
+/// x ≥ 2 and x ≤ 1 as constraints: no feasible point.
+struct Infeasible;
+
+impl Nlp for Infeasible {
+    fn num_variables(&self) -> usize {
+        1
+    }
+    fn num_constraints(&self) -> usize {
+        2
+    }
+    fn variable_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![-10.0], vec![10.0])
+    }
+    fn constraint_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![2.0, f64::NEG_INFINITY], vec![f64::INFINITY, 1.0])
+    }
+    fn initial_point(&self) -> Vec<f64> {
+        vec![0.0]
+    }
+    fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
+        Ok(x[0] * x[0])
+    }
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        g[0] = 2.0 * x[0];
+        Ok(())
+    }
+    fn constraints(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        g[0] = x[0];
+        g[1] = x[0];
+        Ok(())
+    }
+    fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
+        (vec![0, 1], vec![0, 0])
+    }
+    fn jacobian_values(&mut self, _x: &[f64], v: &mut [f64]) -> Result<(), EvalError> {
+        v.copy_from_slice(&[1.0, 1.0]);
+        Ok(())
+    }
+}
+
+fn solve(nlp: &mut dyn Nlp, settings: IpmSettings) -> crate::optimize::OptimizationResult {
+    let mut ipm = Ipm::new(settings);
+    run(&mut ipm, nlp, &mut SilentObserver)
+}
+
+#[test]
+fn hs071_with_the_exact_hessian() {
+    let r = solve(&mut Hs071, IpmSettings::default());
+    assert_eq!(r.status, Status::Converged, "{}", r.message);
+    assert!(
+        (r.point.objective - 17.014017140224134).abs() < 1e-6,
+        "{}",
+        r.point.objective
+    );
+    let want = [1.0, 4.7429994, 3.8211503, 1.3794082];
+    for (a, b) in r.point.x.iter().zip(want) {
+        assert!((a - b).abs() < 1e-6, "{:?}", r.point.x);
+    }
+    // IPOPT 3.14 takes 8 iterations on HS071 from this start (../shared/peers/nlp/figures.md)
+    assert!(r.iterations <= 10, "{} iterations", r.iterations);
+    assert_eq!(r.history.len(), r.iterations + 1);
+    assert_eq!(r.multipliers.len(), 2);
+}
+
+#[test]
+fn hs071_with_limited_memory_bfgs() {
+    let settings = IpmSettings {
+        hessian: HessianMode::LimitedMemory,
+        ..Default::default()
+    };
+    let r = solve(&mut Hs071, settings);
+    assert_eq!(r.status, Status::Converged, "{}", r.message);
+    assert!((r.point.objective - 17.014017140224134).abs() < 1e-6);
+}
+
+#[test]
+fn an_infeasible_problem_is_a_status() {
+    let r = solve(&mut Infeasible, IpmSettings::default());
+    assert!(
+        matches!(r.status, Status::Infeasible | Status::Failed),
+        "{:?}",
+        r.status
+    );
+}
+
+#[test]
+fn an_exact_hessian_that_does_not_exist_is_refused_at_start() {
+    let settings = IpmSettings {
+        hessian: HessianMode::Exact,
+        ..Default::default()
+    };
+    let r = solve(&mut Infeasible, settings);
+    assert_eq!(r.status, Status::Failed);
+    assert!(r.message.contains("no exact Hessian"), "{}", r.message);
+}
+
+#[test]
+fn bad_settings_are_refused() {
+    let settings = IpmSettings {
+        mu_strategy: "sideways".into(),
+        ..Default::default()
+    };
+    let r = solve(&mut Hs071, settings);
+    assert_eq!(r.status, Status::Failed);
+    assert!(r.message.contains("mu_strategy"), "{}", r.message);
+}
+
+#[test]
+fn the_iteration_limit_is_a_status() {
+    let settings = IpmSettings {
+        max_iterations: 2,
+        ..Default::default()
+    };
+    let r = solve(&mut Hs071, settings);
+    assert_eq!(r.status, Status::MaxIterations, "{}", r.message);
+}
