@@ -40,7 +40,8 @@ fn every_problem_validates_against_the_schema() {
 fn every_problem_loads_and_runs() {
     let all = common::all_problems();
     assert!(all.len() >= 4, "{all:?}");
-    for rel in all {
+    // the Hock–Schittkowski suite has its own test, with its own pass rate (tests/hs_suite.rs)
+    for rel in all.into_iter().filter(|r| !r.starts_with("hs/")) {
         let mut p = common::load(&rel, &[]).unwrap_or_else(|e| panic!("{rel}: {e}"));
         let r = p.run(&Default::default());
         assert_eq!(r.status, "converged", "{rel}: {}", r.message);

@@ -5,11 +5,12 @@
 //! reused on every linearization. An implicit component's states are found by a damped Newton
 //! iteration on its own residuals, with the Jacobian from the same dual passes.
 
+use super::hessian::{HessianPattern, HessianPlan};
 use super::io::{Inputs, Io, Outputs, PartialWrt};
 use super::sparsity::{Pattern, Sparsity};
 use super::traits::{ComputeError, Discipline, ExplicitComponent, ImplicitComponent, Kind};
 use nalgebra::{DMatrix, DVector};
-use num_dual::Dual64;
+use num_dual::{Dual64, HyperDual64};
 use std::marker::PhantomData;
 
 /// Marker: the wrapped component is explicit.
@@ -32,6 +33,10 @@ pub struct AutoDiff<C, K> {
     dual_in: Vec<Dual64>,
     dual_states: Vec<Dual64>,
     dual_out: Vec<Dual64>,
+    plan: HessianPlan,
+    hyper_in: Vec<HyperDual64>,
+    hyper_states: Vec<HyperDual64>,
+    hyper_out: Vec<HyperDual64>,
     _kind: PhantomData<K>,
 }
 
@@ -77,7 +82,13 @@ impl<C, K> AutoDiff<C, K> {
             reads[pattern.colour[c]].push(nz);
         }
         let (n_in, n_out) = (io.input_len(), io.output_len());
+        let plan = HessianPlan::new(&pattern);
+        let zero = HyperDual64::from(0.0);
         Ok(Self {
+            plan,
+            hyper_in: vec![zero; n_in],
+            hyper_states: vec![zero; if implicit { n_out } else { 0 }],
+            hyper_out: vec![zero; n_out],
             component,
             io,
             pattern,
@@ -127,6 +138,38 @@ impl<C, K> AutoDiff<C, K> {
             } else {
                 self.dual_states[c - n_in].eps = 1.0;
             }
+        }
+    }
+
+    /// Loads real parts into the hyper-dual buffers and seeds pass `k`'s two colours.
+    fn seed_hyper(&mut self, inputs: &[f64], states: &[f64], k: usize) {
+        let n_in = self.hyper_in.len();
+        for (d, &v) in self.hyper_in.iter_mut().zip(inputs) {
+            *d = HyperDual64::from(v);
+        }
+        for (d, &v) in self.hyper_states.iter_mut().zip(states) {
+            *d = HyperDual64::from(v);
+        }
+        let pass = &self.plan.passes[k];
+        for (colour, first) in [(pass.first, true), (pass.second, false)] {
+            for &c in &self.seeds[colour] {
+                let d = if c < n_in {
+                    &mut self.hyper_in[c]
+                } else {
+                    &mut self.hyper_states[c - n_in]
+                };
+                if first {
+                    d.eps1 = 1.0;
+                } else {
+                    d.eps2 = 1.0;
+                }
+            }
+        }
+    }
+
+    fn harvest_hyper(&self, k: usize, weights: &[f64], values: &mut [f64]) {
+        for &(row, entry) in &self.plan.passes[k].reads {
+            values[entry] += weights[row] * self.hyper_out[row].eps1eps2;
         }
     }
 
@@ -226,6 +269,33 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
                 &mut Outputs::new(&mut self.dual_out),
             )?;
             self.harvest(k, values);
+        }
+        check_partials_finite(values)
+    }
+
+    fn hessian_pattern(&self) -> Option<&HessianPattern> {
+        Some(&self.plan.pattern)
+    }
+
+    fn second_order_passes(&self) -> usize {
+        self.plan.passes.len()
+    }
+
+    fn weighted_hessian(
+        &mut self,
+        inputs: &[f64],
+        _outputs: &[f64],
+        weights: &[f64],
+        values: &mut [f64],
+    ) -> Result<(), ComputeError> {
+        values.fill(0.0);
+        for k in 0..self.plan.passes.len() {
+            self.seed_hyper(inputs, &[], k);
+            self.component.compute(
+                &Inputs::new(&self.hyper_in),
+                &mut Outputs::new(&mut self.hyper_out),
+            )?;
+            self.harvest_hyper(k, weights, values);
         }
         check_partials_finite(values)
     }
@@ -354,6 +424,34 @@ impl<C: ImplicitComponent> Discipline for AutoDiff<C, ImplicitKind> {
         }
         check_partials_finite(values)
     }
+
+    fn hessian_pattern(&self) -> Option<&HessianPattern> {
+        Some(&self.plan.pattern)
+    }
+
+    fn second_order_passes(&self) -> usize {
+        self.plan.passes.len()
+    }
+
+    fn weighted_hessian(
+        &mut self,
+        inputs: &[f64],
+        outputs: &[f64],
+        weights: &[f64],
+        values: &mut [f64],
+    ) -> Result<(), ComputeError> {
+        values.fill(0.0);
+        for k in 0..self.plan.passes.len() {
+            self.seed_hyper(inputs, outputs, k);
+            self.component.residual(
+                &Inputs::new(&self.hyper_in),
+                &Inputs::new(&self.hyper_states),
+                &mut Outputs::new(&mut self.hyper_out),
+            )?;
+            self.harvest_hyper(k, weights, values);
+        }
+        check_partials_finite(values)
+    }
 }
 
 #[cfg(test)]
@@ -402,6 +500,85 @@ mod tests {
         for (got, want) in jac.iter().zip([9.0, 3.0, 1.0, 4.0]) {
             assert!((got - want).abs() < 1e-10, "{got} vs {want}");
         }
+    }
+
+    /// y = [a·b², sin(a)·c] : a dense-ish explicit component for the Hessian check.
+    struct Mixed {
+        h: Option<(Input, Input, Input, Output)>,
+    }
+
+    impl ExplicitComponent for Mixed {
+        fn setup(&mut self, io: &mut Io) {
+            let a = io.add_input("a", VarSpec::scalar(1.0));
+            let b = io.add_input("b", VarSpec::scalar(1.0));
+            let c = io.add_input("c", VarSpec::scalar(1.0));
+            let y = io.add_output("y", VarSpec::vector(2, 0.0));
+            self.h = Some((a, b, c, y));
+        }
+        fn compute<S: Scalar>(
+            &self,
+            i: &Inputs<S>,
+            o: &mut Outputs<S>,
+        ) -> Result<(), ComputeError> {
+            let (a, b, c, y) = self.h.unwrap();
+            let (a, b, c) = (i.scalar(a), i.scalar(b), i.scalar(c));
+            o[y][0] = a * b * b;
+            o[y][1] = a.sin() * c;
+            Ok(())
+        }
+    }
+
+    /// Σ wᵢ ∇²rᵢ against central differences of the AD Jacobian's weighted rows.
+    fn check_hessian(d: &mut dyn Discipline, x: &[f64], y: &[f64], w: &[f64]) {
+        let n_in = x.len();
+        let hp = d.hessian_pattern().unwrap().clone();
+        let mut hv = vec![0.0; hp.nnz()];
+        d.weighted_hessian(x, y, w, &mut hv).unwrap();
+        let p = d.pattern().clone();
+        let ncols = p.ncols;
+        let grad = |d: &mut dyn Discipline, x: &[f64], y: &[f64]| {
+            let mut jac = vec![0.0; p.nnz()];
+            d.linearize(x, y, &mut jac).unwrap();
+            let mut g = vec![0.0; ncols];
+            for nz in 0..p.nnz() {
+                g[p.cols[nz]] += w[p.rows[nz]] * jac[nz];
+            }
+            g
+        };
+        let mut dense = vec![0.0; ncols * ncols];
+        for (k, (&r, &c)) in hp.rows.iter().zip(&hp.cols).enumerate() {
+            dense[r * ncols + c] = hv[k];
+            dense[c * ncols + r] = hv[k];
+        }
+        for j in 0..ncols {
+            let (mut xp, mut xm, mut yp, mut ym) = (x.to_vec(), x.to_vec(), y.to_vec(), y.to_vec());
+            let h = 1e-6;
+            if j < n_in {
+                xp[j] += h;
+                xm[j] -= h;
+            } else {
+                yp[j - n_in] += h;
+                ym[j - n_in] -= h;
+            }
+            let (gp, gm) = (grad(d, &xp, &yp), grad(d, &xm, &ym));
+            for i in 0..ncols {
+                let fd = (gp[i] - gm[i]) / (2.0 * h);
+                let ad = dense[i * ncols + j];
+                assert!(
+                    (ad - fd).abs() <= 1e-6 * fd.abs().max(1.0),
+                    "H[{i}][{j}]: AD {ad}, FD {fd}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn hessians_match_finite_differences_of_the_gradient() {
+        let mut e = AutoDiff::explicit(Mixed { h: None }).unwrap();
+        check_hessian(&mut e, &[0.7, -1.3, 2.1], &[], &[0.4, -2.5]);
+        let mut q = AutoDiff::implicit(Quadratic { h: None }).unwrap();
+        check_hessian(&mut q, &[2.0, -8.0, 6.0], &[3.0], &[1.5]);
+        assert!(q.second_order_passes() > 0);
     }
 
     #[test]

@@ -9,12 +9,14 @@
 //! linearizes by seeding dual numbers, one pass per column colour of the declared sparsity.
 
 mod autodiff;
+mod hessian;
 mod inner_solve;
 mod io;
 mod sparsity;
 mod traits;
 
 pub use autodiff::AutoDiff;
+pub use hessian::HessianPattern;
 pub use inner_solve::{solve_scalar, RootBracket, ScalarResidual};
 pub use io::{
     Direction, Input, Inputs, Io, Output, Outputs, PartialDecl, PartialWrt, VarSpec, Variable,

@@ -126,6 +126,28 @@ pub trait Discipline: Send {
         outputs: &[f64],
         residuals: &mut [f64],
     ) -> Result<(), ComputeError>;
+    /// Lower-triangle pattern of second derivatives in the column space of
+    /// [`Discipline::pattern`], or `None` when the discipline cannot give them.
+    fn hessian_pattern(&self) -> Option<&super::HessianPattern> {
+        None
+    }
+    /// Hyper-dual passes one weighted Hessian takes.
+    fn second_order_passes(&self) -> usize {
+        0
+    }
+    /// `Σᵢ wᵢ ∇² rᵢ` over the columns, where `r` is the outputs `f(x)` (explicit) or the residuals
+    /// (implicit), in the order of [`Discipline::hessian_pattern`].
+    fn weighted_hessian(
+        &mut self,
+        _inputs: &[f64],
+        _outputs: &[f64],
+        _weights: &[f64],
+        _values: &mut [f64],
+    ) -> Result<(), ComputeError> {
+        Err(ComputeError::new(
+            "this discipline has no second derivatives",
+        ))
+    }
     /// Partials at (inputs, outputs), values in the order of [`Discipline::pattern`].
     fn linearize(
         &mut self,

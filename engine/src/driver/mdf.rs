@@ -6,7 +6,6 @@ use super::{Problem, RunOptions, Targets};
 use crate::error::EvalError;
 use crate::model::{BlockReport, Model};
 use crate::nlp::{Nlp, NlpScaling};
-use crate::optimize::{self, IterationTable, Observer, SilentObserver};
 use crate::spec::TotalsMode;
 use crate::totals::Totals;
 use serde_json::json;
@@ -361,22 +360,13 @@ pub(super) fn base_report(
 /// Runs the MDF optimization.
 pub fn run(problem: &mut Problem, mode: TotalsMode, options: &RunOptions) -> Report {
     let spec = problem.spec.optimizer.clone();
-    let mut optimizer = spec.build();
     let name = spec.name();
     let targets = problem.targets.clone();
     let mut nlp = match MdfProblem::new(&mut problem.model, &targets, mode) {
         Ok(n) => n,
         Err(e) => return base_report(problem, name, "failed", e),
     };
-    let mut table;
-    let mut silent = SilentObserver;
-    let observer: &mut dyn Observer = if options.verbose && spec.print() {
-        table = IterationTable::stdout();
-        &mut table
-    } else {
-        &mut silent
-    };
-    let result = optimize::run(optimizer.as_mut(), &mut nlp, observer);
+    let result = super::solve::optimize(&spec, &mut nlp, options);
     // leave the model at the reported point
     let x = result.point.x.clone();
     let _ = nlp.objective(&x);

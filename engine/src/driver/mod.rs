@@ -6,10 +6,13 @@
 
 mod analysis;
 mod mdf;
+mod monolithic;
 mod report;
+mod solve;
 mod targets;
 
 pub use mdf::MdfProblem;
+pub use monolithic::MonolithicProblem;
 pub use report::{ConstraintReport, Counts, ObjectiveReport, Report};
 pub use targets::{ConstraintTarget, DesignTarget, ObjectiveTarget, Targets};
 
@@ -79,6 +82,7 @@ impl Problem {
         let mut report = match self.spec.driver.clone() {
             DriverSpec::Analysis => analysis::run(self),
             DriverSpec::Mdf { totals } => mdf::run(self, totals, options),
+            DriverSpec::Monolithic { initialize } => monolithic::run(self, initialize, options),
         };
         report.wall_time_s = start.elapsed().as_secs_f64();
         report.warnings = self.model.warnings.clone();

@@ -59,6 +59,22 @@ impl ModelCore {
         result.map_err(|e| self.eval_error(c, e.message))
     }
 
+    /// `Σᵢ wᵢ ∇² rᵢ` of a component at the current values, on its Hessian pattern.
+    pub fn weighted_hessian_component(
+        &mut self,
+        c: usize,
+        weights: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), EvalError> {
+        self.gather(c);
+        let range = self.output_range(c);
+        let slot = &mut self.slots[c];
+        let result =
+            slot.discipline
+                .weighted_hessian(&slot.inputs, &self.values[range], weights, out);
+        result.map_err(|e| self.eval_error(c, e.message))
+    }
+
     /// Runs a component on inputs already gathered (Jacobi sweeps gather all first).
     pub fn solve_gathered(&mut self, c: usize) -> Result<(), EvalError> {
         let range = self.output_range(c);

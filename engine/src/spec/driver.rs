@@ -17,6 +17,25 @@ pub enum DriverSpec {
         #[serde(default)]
         totals: TotalsMode,
     },
+    /// One NLP that owns the design variables and every coupling and output variable, with the
+    /// components' residuals as equality constraints (all-at-once, SAND); exact sparse
+    /// derivatives, Hessians included.
+    Monolithic {
+        /// Where the output variables start.
+        #[serde(default)]
+        initialize: MonolithicStart,
+    },
+}
+
+/// The starting values of a monolithic NLP's output variables.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum MonolithicStart {
+    /// One analysis (coupling solvers included) at the initial design; defaults if it fails.
+    #[default]
+    Analysis,
+    /// The components' declared defaults.
+    Defaults,
 }
 
 impl DriverSpec {
@@ -25,6 +44,7 @@ impl DriverSpec {
         match self {
             DriverSpec::Analysis => "analysis",
             DriverSpec::Mdf { .. } => "mdf",
+            DriverSpec::Monolithic { .. } => "monolithic",
         }
     }
 }

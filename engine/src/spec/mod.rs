@@ -8,7 +8,7 @@ mod driver;
 mod values;
 
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
-pub use driver::{DriverSpec, OptimizerSpec, TotalsMode};
+pub use driver::{DriverSpec, MonolithicStart, OptimizerSpec, TotalsMode};
 pub use values::{ValueSpec, Values};
 
 use indexmap::IndexMap;

@@ -1,0 +1,489 @@
+//! The `monolithic` driver: one NLP that owns everything.
+//!
+//! Variables are the design variables' elements and every output of every component; the
+//! components' residuals (`y − f(x)` for explicit components, `R(x, y)` for implicit ones) are
+//! equality constraints, beside the problem's own constraints. No coupling solver runs inside an
+//! evaluation: consistency is the optimizer's to reach, all at once (the SAND form). The
+//! Jacobian is assembled from each component's AD partials and the Hessian of the Lagrangian from
+//! each component's second-order AD, weighted by its residuals' multipliers, so `ipm` gets exact
+//! sparse second derivatives; if a component has none, `hessian_structure` is `None` and the
+//! optimizer falls back to quasi-Newton.
+
+use super::report::Report;
+use super::{Problem, RunOptions, Targets};
+use crate::component::Kind;
+use crate::error::EvalError;
+use crate::model::Model;
+use crate::nlp::{Nlp, NlpScaling};
+use crate::spec::MonolithicStart;
+use serde_json::json;
+use std::collections::HashMap;
+
+/// One contribution to a sparse matrix entry.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Term {
+    entry: usize,
+    comp: usize,
+    /// Index into the component's partial (or Hessian) values; `usize::MAX` for a constant.
+    at: usize,
+    scale: f64,
+}
+
+/// Unique positions with the terms that fill them.
+#[derive(Clone, Debug, Default)]
+struct Sparse {
+    rows: Vec<usize>,
+    cols: Vec<usize>,
+    index: HashMap<(usize, usize), usize>,
+    terms: Vec<Term>,
+}
+
+impl Sparse {
+    fn add(&mut self, row: usize, col: usize, comp: usize, at: usize, scale: f64) {
+        let next = self.rows.len();
+        let entry = *self.index.entry((row, col)).or_insert(next);
+        if entry == next {
+            self.rows.push(row);
+            self.cols.push(col);
+        }
+        self.terms.push(Term {
+            entry,
+            comp,
+            at,
+            scale,
+        });
+    }
+}
+
+/// The all-at-once NLP of a model and its targets.
+#[derive(Debug)]
+pub struct MonolithicProblem<'a> {
+    model: &'a mut Model,
+    targets: &'a Targets,
+    /// Global index of each variable.
+    globals: Vec<usize>,
+    /// Variable of each global index.
+    var_of: Vec<Option<usize>>,
+    first_output: usize,
+    n_residuals: usize,
+    /// Global indices of the constraint elements.
+    constraint_globals: Vec<usize>,
+    jac: Sparse,
+    hess: Option<Sparse>,
+    hess_buffers: Vec<Vec<f64>>,
+    x0: Vec<f64>,
+    /// Model evaluations (residual passes).
+    pub evaluations: usize,
+    /// Jacobian evaluations.
+    pub jacobians: usize,
+    /// Hessian evaluations.
+    pub hessians: usize,
+}
+
+impl<'a> MonolithicProblem<'a> {
+    /// Poses the all-at-once NLP; the output variables start from the model's current values.
+    pub fn new(model: &'a mut Model, targets: &'a Targets) -> Result<Self, String> {
+        if targets.objective.is_none() {
+            return Err("the monolithic driver needs an `objective`".into());
+        }
+        let core = &model.core;
+        let nglob = core.values.len();
+        let first_output = core
+            .sources
+            .get(core.independents)
+            .map_or(nglob, |s| s.offset);
+        let mut var_of = vec![None; nglob];
+        let mut globals = Vec::new();
+        for d in &targets.design {
+            for g in core.global_range(&d.var) {
+                if var_of[g].is_some() {
+                    return Err(format!("design variable `{}` overlaps another", d.name));
+                }
+                var_of[g] = Some(globals.len());
+                globals.push(g);
+            }
+        }
+        let n_design = globals.len();
+        for (g, v) in var_of.iter_mut().enumerate().skip(first_output) {
+            *v = Some(globals.len());
+            globals.push(g);
+        }
+        let n_residuals = nglob - first_output;
+        let constraint_globals: Vec<usize> = targets
+            .constraints
+            .iter()
+            .flat_map(|c| core.global_range(&c.var))
+            .collect();
+
+        // Jacobian: residual rows (row r ↔ output global first_output + r), then constraints
+        let mut jac = Sparse::default();
+        let mut hess = Some(Sparse::default());
+        for (c, slot) in core.slots.iter().enumerate() {
+            let d = &slot.discipline;
+            let n_in = d.io().input_len();
+            let implicit = d.kind() == Kind::Implicit;
+            let sign = if implicit { 1.0 } else { -1.0 };
+            let mut col_global = vec![(usize::MAX, 0.0); n_in];
+            for l in &slot.links {
+                for e in 0..l.size {
+                    col_global[l.local_offset + e] = (l.global_offset + e, l.conversion.factor);
+                }
+            }
+            let column = |j: usize| {
+                if j < n_in {
+                    col_global[j]
+                } else {
+                    (slot.output_offset + j - n_in, 1.0)
+                }
+            };
+            let row0 = slot.output_offset - first_output;
+            if !implicit {
+                for r in 0..slot.output_len {
+                    let v = var_of[slot.output_offset + r].expect("outputs are variables");
+                    jac.add(row0 + r, v, c, usize::MAX, 1.0);
+                }
+            }
+            let p = d.pattern();
+            for nz in 0..p.nnz() {
+                let (g, factor) = column(p.cols[nz]);
+                if let Some(v) = var_of.get(g).copied().flatten() {
+                    jac.add(row0 + p.rows[nz], v, c, nz, sign * factor);
+                }
+            }
+            match (d.hessian_pattern(), hess.as_mut()) {
+                (Some(hp), Some(h)) => {
+                    for k in 0..hp.nnz() {
+                        let (gj, fj) = column(hp.rows[k]);
+                        let (gk, fk) = column(hp.cols[k]);
+                        let (Some(vj), Some(vk)) = (
+                            var_of.get(gj).copied().flatten(),
+                            var_of.get(gk).copied().flatten(),
+                        ) else {
+                            continue;
+                        };
+                        let (hi, lo) = if vj >= vk { (vj, vk) } else { (vk, vj) };
+                        // an off-diagonal pair that lands on one variable counts twice
+                        let twice = if vj == vk && hp.rows[k] != hp.cols[k] {
+                            2.0
+                        } else {
+                            1.0
+                        };
+                        h.add(hi, lo, c, k, fj * fk * twice);
+                    }
+                }
+                _ => hess = None,
+            }
+        }
+        for (k, &g) in constraint_globals.iter().enumerate() {
+            if let Some(v) = var_of[g] {
+                jac.add(n_residuals + k, v, usize::MAX, usize::MAX, 1.0);
+            }
+        }
+        let hess_buffers = core
+            .slots
+            .iter()
+            .map(|s| vec![0.0; s.discipline.hessian_pattern().map_or(0, |h| h.nnz())])
+            .collect();
+        let x0 = globals
+            .iter()
+            .enumerate()
+            .map(|(i, &g)| {
+                if i < n_design {
+                    design_start(targets, i).unwrap_or(core.values[g])
+                } else {
+                    core.values[g]
+                }
+            })
+            .collect();
+        Ok(Self {
+            model,
+            targets,
+            globals,
+            var_of,
+            first_output,
+            n_residuals,
+            constraint_globals,
+            jac,
+            hess,
+            hess_buffers,
+            x0,
+            evaluations: 0,
+            jacobians: 0,
+            hessians: 0,
+        })
+    }
+
+    fn set(&mut self, x: &[f64]) {
+        for (&g, &v) in self.globals.iter().zip(x) {
+            self.model.core.values[g] = v;
+        }
+    }
+
+    fn objective_sign(&self) -> f64 {
+        match &self.targets.objective {
+            Some(o) if o.maximize => -1.0,
+            _ => 1.0,
+        }
+    }
+
+    fn objective_global(&self) -> usize {
+        let o = self.targets.objective.as_ref().expect("checked in new");
+        self.model.core.global_range(&o.var).start
+    }
+
+    /// The largest residual (consistency error) at the model's current values.
+    pub fn max_residual(&mut self) -> Result<f64, EvalError> {
+        let mut r = vec![0.0; self.n_residuals];
+        self.residuals(&mut r)?;
+        Ok(r.iter().fold(0.0, |m, v| m.max(v.abs())))
+    }
+
+    fn residuals(&mut self, r: &mut [f64]) -> Result<(), EvalError> {
+        let core = &mut self.model.core;
+        for c in 0..core.slots.len() {
+            let range = core.output_range(c);
+            let rows = range.start - self.first_output..range.end - self.first_output;
+            core.component_residuals(c, &mut r[rows])?;
+        }
+        self.evaluations += 1;
+        Ok(())
+    }
+
+    /// Number of residual (consistency) rows.
+    pub fn num_residuals(&self) -> usize {
+        self.n_residuals
+    }
+}
+
+fn design_start(targets: &Targets, mut i: usize) -> Option<f64> {
+    for d in &targets.design {
+        if i < d.var.size {
+            return d.initial.as_ref().map(|v| v[i]);
+        }
+        i -= d.var.size;
+    }
+    None
+}
+
+impl Nlp for MonolithicProblem<'_> {
+    fn num_variables(&self) -> usize {
+        self.globals.len()
+    }
+
+    fn num_constraints(&self) -> usize {
+        self.n_residuals + self.constraint_globals.len()
+    }
+
+    fn variable_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        let n = self.globals.len();
+        let mut lower = vec![f64::NEG_INFINITY; n];
+        let mut upper = vec![f64::INFINITY; n];
+        let mut k = 0;
+        for d in &self.targets.design {
+            for e in 0..d.var.size {
+                lower[k] = d.lower[e];
+                upper[k] = d.upper[e];
+                k += 1;
+            }
+        }
+        (lower, upper)
+    }
+
+    fn constraint_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        let mut lower = vec![0.0; self.n_residuals];
+        let mut upper = vec![0.0; self.n_residuals];
+        for c in &self.targets.constraints {
+            lower.extend_from_slice(&c.lower);
+            upper.extend_from_slice(&c.upper);
+        }
+        (lower, upper)
+    }
+
+    fn initial_point(&self) -> Vec<f64> {
+        self.x0.clone()
+    }
+
+    fn scaling(&self) -> NlpScaling {
+        let n = self.globals.len();
+        let mut s = NlpScaling::identity(n, self.num_constraints());
+        let mut k = 0;
+        for d in &self.targets.design {
+            for e in 0..d.var.size {
+                s.x_scaler[k] = d.scaler[e];
+                s.x_adder[k] = d.adder[e];
+                k += 1;
+            }
+        }
+        s.f_scaler = self.targets.objective.as_ref().map_or(1.0, |o| o.scaler);
+        let mut r = self.n_residuals;
+        for c in &self.targets.constraints {
+            for &v in &c.scaler {
+                s.g_scaler[r] = v;
+                r += 1;
+            }
+        }
+        s
+    }
+
+    fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
+        self.set(x);
+        Ok(self.objective_sign() * self.model.core.values[self.objective_global()])
+    }
+
+    fn gradient(&mut self, _x: &[f64], grad: &mut [f64]) -> Result<(), EvalError> {
+        grad.fill(0.0);
+        if let Some(v) = self.var_of[self.objective_global()] {
+            grad[v] = self.objective_sign();
+        }
+        Ok(())
+    }
+
+    fn constraints(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        self.set(x);
+        let nr = self.n_residuals;
+        self.residuals(&mut g[..nr])?;
+        for (k, &gl) in self.constraint_globals.iter().enumerate() {
+            g[nr + k] = self.model.core.values[gl];
+        }
+        Ok(())
+    }
+
+    fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
+        (self.jac.rows.clone(), self.jac.cols.clone())
+    }
+
+    fn jacobian_values(&mut self, x: &[f64], values: &mut [f64]) -> Result<(), EvalError> {
+        self.set(x);
+        let core = &mut self.model.core;
+        for c in 0..core.slots.len() {
+            core.linearize_component(c)?;
+        }
+        self.jacobians += 1;
+        values.fill(0.0);
+        for t in &self.jac.terms {
+            values[t.entry] += if t.at == usize::MAX {
+                t.scale
+            } else {
+                t.scale * core.slots[t.comp].partials[t.at]
+            };
+        }
+        Ok(())
+    }
+
+    fn hessian_structure(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        self.hess.as_ref().map(|h| (h.rows.clone(), h.cols.clone()))
+    }
+
+    fn hessian_values(
+        &mut self,
+        x: &[f64],
+        _objective_factor: f64,
+        lambda: &[f64],
+        values: &mut [f64],
+    ) -> Result<(), EvalError> {
+        if self.hess.is_none() {
+            return Err(EvalError::new("", "a component has no second derivatives"));
+        }
+        self.set(x);
+        let first = self.first_output;
+        let core = &mut self.model.core;
+        for c in 0..core.slots.len() {
+            let range = core.output_range(c);
+            let sign = if core.slots[c].discipline.kind() == Kind::Implicit {
+                1.0
+            } else {
+                -1.0
+            };
+            let w: Vec<f64> = lambda[range.start - first..range.end - first]
+                .iter()
+                .map(|l| sign * l)
+                .collect();
+            core.weighted_hessian_component(c, &w, &mut self.hess_buffers[c])?;
+        }
+        self.hessians += 1;
+        values.fill(0.0);
+        let h = self.hess.as_ref().expect("checked above");
+        for t in &h.terms {
+            values[t.entry] += t.scale * self.hess_buffers[t.comp][t.at];
+        }
+        Ok(())
+    }
+
+    fn variable_names(&self) -> Vec<String> {
+        let core = &self.model.core;
+        self.globals
+            .iter()
+            .map(|&g| {
+                let s = core
+                    .sources
+                    .iter()
+                    .find(|s| g >= s.offset && g < s.offset + s.size)
+                    .expect("every global belongs to a source");
+                format!("{}[{}]", s.name, g - s.offset)
+            })
+            .collect()
+    }
+}
+
+/// Runs the monolithic optimization.
+pub fn run(problem: &mut Problem, initialize: MonolithicStart, options: &RunOptions) -> Report {
+    let spec = problem.spec.optimizer.clone();
+    let name = spec.name();
+    // design variables at their starting values, then (optionally) one analysis
+    for d in &problem.targets.design {
+        if let Some(v) = &d.initial {
+            let r = problem.model.core.global_range(&d.var);
+            problem.model.core.values[r].copy_from_slice(v);
+        }
+    }
+    let mut start_note = "outputs start from their defaults";
+    if initialize == MonolithicStart::Analysis {
+        let saved = problem.model.core.values.clone();
+        match problem.model.run() {
+            Ok(_) => start_note = "outputs start from one analysis at the initial design",
+            Err(_) => {
+                problem.model.core.values = saved;
+                start_note = "the initial analysis failed; outputs start from their defaults";
+            }
+        }
+    }
+    let targets = problem.targets.clone();
+    let mut nlp = match MonolithicProblem::new(&mut problem.model, &targets) {
+        Ok(n) => n,
+        Err(e) => return super::mdf::base_report(problem, name, "failed", e),
+    };
+    let exact = nlp.hessian_structure().is_some();
+    let (n, m) = (nlp.num_variables(), nlp.num_constraints());
+    let result = super::solve::optimize(&spec, &mut nlp, options);
+    let _ = nlp.objective(&result.point.x);
+    let consistency = nlp.max_residual().unwrap_or(f64::NAN);
+    let (evals, jacs, hessians, nres) = (
+        nlp.evaluations,
+        nlp.jacobians,
+        nlp.hessians,
+        nlp.num_residuals(),
+    );
+    drop(nlp);
+    let mut report = super::mdf::base_report(
+        problem,
+        name,
+        result.status.as_str(),
+        result.message.clone(),
+    );
+    report.iterations = result.iterations;
+    report.counts.model_evaluations = evals;
+    report.counts.linearizations = jacs;
+    report.metrics = json!({
+        "variables": n,
+        "constraints": m,
+        "consistency_constraints": nres,
+        "max_consistency_residual": consistency,
+        "exact_hessian": exact,
+        "hessian_evaluations": hessians,
+        "start": start_note,
+        "optimizer_history": result.history,
+        "function_evaluations": result.function_evaluations,
+        "gradient_evaluations": result.gradient_evaluations,
+    });
+    report
+}

@@ -1,0 +1,91 @@
+//! The all-at-once (monolithic) NLP: the same Sellar optimum as MDF, exact Hessians of its
+//! Lagrangian against finite differences of its AD Jacobian, and sqp/ipm both.
+
+mod common;
+
+use solstice_engine::driver::MonolithicProblem;
+use solstice_engine::nlp::Nlp;
+
+/// OpenMDAO's MDF optimum (its test suite's `SellarDerivatives`).
+const F_OPT: f64 = 3.183393951640614;
+
+#[test]
+fn sellar_monolithic_reaches_the_mdf_optimum_with_sqp_and_ipm() {
+    for opt in ["sqp", "ipm"] {
+        let set = format!("optimizer.type={opt}");
+        let r = common::run("sellar/mdf.yaml", &["driver.type=monolithic", &set]);
+        assert_eq!(r.status, "converged", "{opt}: {}", r.message);
+        let f = r.objective.as_ref().unwrap().value;
+        assert!((f - F_OPT).abs() < 1e-6, "{opt}: f = {f}");
+        let z = &r.design_variables["z"];
+        assert!(
+            (z[0] - 1.97763888).abs() < 1e-4 && z[1].abs() < 1e-4,
+            "{opt}: {z:?}"
+        );
+        assert!(r.metrics["max_consistency_residual"].as_f64().unwrap() < 1e-6);
+        assert_eq!(r.metrics["exact_hessian"], true);
+    }
+}
+
+#[test]
+fn mdf_with_ipm_reaches_the_same_optimum() {
+    let r = common::run("sellar/mdf.yaml", &["optimizer.type=ipm"]);
+    assert_eq!(r.status, "converged", "{}", r.message);
+    assert!((r.objective.unwrap().value - F_OPT).abs() < 1e-6);
+}
+
+#[test]
+fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
+    for rel in ["sellar/mdf.yaml", "sellar/expr.yaml"] {
+        let mut p = common::load(rel, &[]).unwrap();
+        p.model.run().unwrap();
+        let targets = p.targets.clone();
+        let mut nlp = MonolithicProblem::new(&mut p.model, &targets).unwrap();
+        let n = nlp.num_variables();
+        let m = nlp.num_constraints();
+        // an arbitrary point off the solution, and arbitrary multipliers
+        let x: Vec<f64> = nlp
+            .initial_point()
+            .iter()
+            .enumerate()
+            .map(|(i, v)| v + 0.1 * (i as f64 + 1.0))
+            .collect();
+        let lambda: Vec<f64> = (0..m).map(|k| 0.3 + 0.7 * k as f64).collect();
+        let (jr, jc) = nlp.jacobian_structure();
+        let grad_l = |nlp: &mut MonolithicProblem, x: &[f64]| {
+            let mut v = vec![0.0; jr.len()];
+            nlp.jacobian_values(x, &mut v).unwrap();
+            let mut g = vec![0.0; n];
+            for k in 0..v.len() {
+                g[jc[k]] += lambda[jr[k]] * v[k];
+            }
+            g
+        };
+        let (hr, hc) = nlp.hessian_structure().unwrap();
+        let mut hv = vec![0.0; hr.len()];
+        nlp.hessian_values(&x, 1.0, &lambda, &mut hv).unwrap();
+        let mut dense = vec![0.0; n * n];
+        for k in 0..hv.len() {
+            assert!(hr[k] >= hc[k], "lower triangle only");
+            dense[hr[k] * n + hc[k]] += hv[k];
+            if hr[k] != hc[k] {
+                dense[hc[k] * n + hr[k]] += hv[k];
+            }
+        }
+        for j in 0..n {
+            let h = 1e-6 * x[j].abs().max(1.0);
+            let (mut xp, mut xm) = (x.clone(), x.clone());
+            xp[j] += h;
+            xm[j] -= h;
+            let (gp, gm) = (grad_l(&mut nlp, &xp), grad_l(&mut nlp, &xm));
+            for i in 0..n {
+                let fd = (gp[i] - gm[i]) / (2.0 * h);
+                let ad = dense[i * n + j];
+                assert!(
+                    (ad - fd).abs() <= 1e-6 * fd.abs().max(1.0),
+                    "{rel}: H[{i}][{j}] AD {ad} FD {fd}"
+                );
+            }
+        }
+    }
+}
