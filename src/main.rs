@@ -152,6 +152,18 @@ fn real_main() -> Result<ExitCode> {
                 .with_context(|| format!("writing {}", path.display()))?;
             print_summary(&report);
             println!("report: {}", path.display());
+            if let Some((columns, rows)) = problem.timeseries() {
+                let mut csv = columns.join(",");
+                csv.push('\n');
+                for row in rows {
+                    let cells: Vec<String> = row.iter().map(|v| format!("{v:.12e}")).collect();
+                    csv.push_str(&cells.join(","));
+                    csv.push('\n');
+                }
+                let ts = dir.join("timeseries.csv");
+                std::fs::write(&ts, csv).with_context(|| format!("writing {}", ts.display()))?;
+                println!("time series: {}", ts.display());
+            }
             Ok(if report.status == "converged" {
                 ExitCode::SUCCESS
             } else {
@@ -285,18 +297,34 @@ fn real_main() -> Result<ExitCode> {
     }
 }
 
+/// A vector for the summary: whole when short, else its ends.
+fn brief(v: &[f64]) -> String {
+    if v.len() <= 6 {
+        format!("{v:?}")
+    } else {
+        format!(
+            "[{:.6}, {:.6}, {:.6}, … {:.6}] ({} values)",
+            v[0],
+            v[1],
+            v[2],
+            v[v.len() - 1],
+            v.len()
+        )
+    }
+}
+
 fn print_summary(r: &Report) {
     println!("status: {} ({})", r.status, r.message);
     if let Some(o) = &r.objective {
         println!("objective {} = {:.10}", o.name, o.value);
     }
     for (k, v) in &r.design_variables {
-        println!("  {k} = {v:?}");
+        println!("  {k} = {}", brief(v));
     }
     for (k, c) in &r.constraints {
         println!(
-            "  {k} = {:?}  [{}]",
-            c.value,
+            "  {k} = {}  [{}]",
+            brief(&c.value),
             if c.satisfied { "satisfied" } else { "VIOLATED" }
         );
     }

@@ -11,7 +11,8 @@
 //! Each formula is parsed once (see [`solstice_engine::expr`]) and evaluated generically, so the
 //! component has AD partials like any other. Vector inputs work elementwise with scalars
 //! broadcast; the partials' sparsity comes from the formula's structure, so an elementwise
-//! formula over n nodes is diagonal and costs one dual pass.
+//! formula over n nodes is diagonal and costs one dual pass per input. Inside a phase, an input
+//! whose shape is not declared has one value per time node (declare `shape: []` for a scalar).
 
 use indexmap::IndexMap;
 use schemars::JsonSchema;
@@ -118,10 +119,16 @@ impl ExplicitComponent for ExprComponent {
     fn setup(&mut self, io: &mut Io) {
         let mut inputs: IndexMap<String, Input> = IndexMap::new();
         let exprs = self.exprs.clone();
+        // inside a phase an undeclared input is one value per time node
+        let natural_input = if io.nodes() > 1 {
+            vec![io.nodes()]
+        } else {
+            Vec::new()
+        };
         for e in &exprs {
             for name in e.inputs() {
                 if !inputs.contains_key(name) {
-                    match self.spec_for(name, Vec::new()) {
+                    match self.spec_for(name, natural_input.clone()) {
                         Ok(spec) => {
                             inputs.insert(name.clone(), io.add_input(name, spec));
                         }

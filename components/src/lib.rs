@@ -11,6 +11,7 @@ use solstice_engine::registry::Registry;
 
 /// Registers every component type of this crate.
 pub fn register_all(registry: &mut Registry) {
+    solstice_engine::phase::register(registry);
     registry.register_explicit(
         "expr",
         "outputs computed from formulas over the inputs (like OpenMDAO's ExecComp)",

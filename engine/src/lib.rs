@@ -19,6 +19,7 @@ pub mod linalg;
 pub mod model;
 pub mod nlp;
 pub mod optimize;
+pub mod phase;
 pub mod registry;
 pub mod scalar;
 pub mod spec;

@@ -11,7 +11,7 @@ use serde::de::DeserializeOwned;
 use std::collections::BTreeMap;
 
 type Constructor =
-    Box<dyn Fn(&serde_json::Value) -> Result<Box<dyn Discipline>, BuildError> + Send + Sync>;
+    Box<dyn Fn(&serde_json::Value, usize) -> Result<Box<dyn Discipline>, BuildError> + Send + Sync>;
 
 /// Why a registered type could not be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -106,8 +106,8 @@ impl Registry {
         O: DeserializeOwned + JsonSchema + 'static,
         C: ExplicitComponent,
     {
-        self.register_with::<O, C>(name, description, make, |c| {
-            Ok(Box::new(AutoDiff::explicit(c)?))
+        self.register_with::<O, C>(name, description, make, |c, nodes| {
+            Ok(Box::new(AutoDiff::explicit_on(c, nodes)?))
         });
     }
 
@@ -121,8 +121,8 @@ impl Registry {
         O: DeserializeOwned + JsonSchema + 'static,
         C: ImplicitComponent,
     {
-        self.register_with::<O, C>(name, description, make, |c| {
-            Ok(Box::new(AutoDiff::implicit(c)?))
+        self.register_with::<O, C>(name, description, make, |c, nodes| {
+            Ok(Box::new(AutoDiff::implicit_on(c, nodes)?))
         });
     }
 
@@ -131,28 +131,38 @@ impl Registry {
         name: &str,
         description: &str,
         make: fn(O) -> Result<C, String>,
-        adapt: fn(C) -> Result<Box<dyn Discipline>, String>,
+        adapt: fn(C, usize) -> Result<Box<dyn Discipline>, String>,
     ) where
         O: DeserializeOwned + JsonSchema + 'static,
         C: 'static,
     {
         let schema = serde_json::to_value(schemars::schema_for!(O)).unwrap_or_default();
-        let c: Constructor = Box::new(move |options| {
+        let c: Constructor = Box::new(move |options, nodes| {
             let settings = parse_options::<O>(options)?;
             let component = make(settings).map_err(BuildError::Setup)?;
-            adapt(component).map_err(BuildError::Setup)
+            adapt(component, nodes).map_err(BuildError::Setup)
         });
         self.insert(name, description, schema, c);
     }
 
-    /// Builds a discipline of type `name` from its options.
+    /// Builds a discipline of type `name` from its options (outside any phase).
     pub fn build(
         &self,
         name: &str,
         options: &serde_json::Value,
     ) -> Result<Box<dyn Discipline>, BuildError> {
+        self.build_on(name, options, 1)
+    }
+
+    /// Builds a discipline vectorized over `nodes` time nodes.
+    pub fn build_on(
+        &self,
+        name: &str,
+        options: &serde_json::Value,
+        nodes: usize,
+    ) -> Result<Box<dyn Discipline>, BuildError> {
         match self.entries.get(name) {
-            Some(e) => (e.constructor)(options),
+            Some(e) => (e.constructor)(options, nodes),
             None => Err(BuildError::UnknownType {
                 name: name.to_string(),
                 suggestions: suggest(name, self.entries.keys().map(String::as_str)),

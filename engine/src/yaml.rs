@@ -247,9 +247,24 @@ pub fn parse_problem(
     Ok(LoadedProblem { spec, source })
 }
 
-/// The YAML text as a JSON value (for validating problem files against the JSON Schema).
+/// Replaces YAML's `.inf` / `-.inf`, which JSON cannot hold, by the largest finite numbers.
+fn finite_numbers(v: &mut Value) {
+    match v {
+        Value::Number(n) if n.as_f64().is_some_and(|x| x.is_infinite()) => {
+            let x = n.as_f64().unwrap_or(0.0);
+            *v = Value::from(f64::MAX.copysign(x));
+        }
+        Value::Sequence(items) => items.iter_mut().for_each(finite_numbers),
+        Value::Mapping(map) => map.values_mut().for_each(finite_numbers),
+        Value::Tagged(t) => finite_numbers(&mut t.value),
+        _ => {}
+    }
+}
+
+/// The YAML text as a JSON value (for validating problem files against the JSON Schema);
+/// infinite bounds become ±`f64::MAX`.
 pub fn to_json(file: &str, text: &str) -> Result<serde_json::Value, SetupError> {
-    let value: Value = serde_yaml::from_str(text).map_err(|e| SetupError::Syntax {
+    let mut value: Value = serde_yaml::from_str(text).map_err(|e| SetupError::Syntax {
         location: Location {
             file: file.to_string(),
             line: e.location().map(|l| l.line()),
@@ -258,6 +273,7 @@ pub fn to_json(file: &str, text: &str) -> Result<serde_json::Value, SetupError> 
         },
         message: format!("YAML syntax error: {}", strip_location(&e.to_string())),
     })?;
+    finite_numbers(&mut value);
     serde_json::to_value(value).map_err(|e| SetupError::Syntax {
         location: Location {
             file: file.to_string(),
@@ -315,7 +331,7 @@ pub fn serde_message_to_error(path: &str, message: &str, source: &SourceMap) -> 
                 .unwrap_or_default();
             let mut suggestions = suggest(&name, expected.iter().copied());
             if suggestions.is_empty() && !expected.is_empty() && expected.len() <= 12 {
-                suggestions = vec![format!("one of: {}", expected.join(", "))];
+                suggestions = expected.iter().map(|s| s.to_string()).collect();
             }
             let key_path = if path == name || path.ends_with(&format!(".{name}")) {
                 path.to_string()

@@ -42,8 +42,13 @@ pub struct AutoDiff<C, K> {
 
 impl<C: ExplicitComponent> AutoDiff<C, ExplicitKind> {
     /// Runs the component's `setup` and prepares its pattern and buffers.
-    pub fn explicit(mut component: C) -> Result<Self, String> {
-        let mut io = Io::new();
+    pub fn explicit(component: C) -> Result<Self, String> {
+        Self::explicit_on(component, 1)
+    }
+
+    /// As [`AutoDiff::explicit`], for a component vectorized over `nodes` time nodes.
+    pub fn explicit_on(mut component: C, nodes: usize) -> Result<Self, String> {
+        let mut io = Io::with_nodes(nodes);
         component.setup(&mut io);
         Self::prepared(component, io, false)
     }
@@ -51,8 +56,13 @@ impl<C: ExplicitComponent> AutoDiff<C, ExplicitKind> {
 
 impl<C: ImplicitComponent> AutoDiff<C, ImplicitKind> {
     /// Runs the component's `setup` and prepares its pattern and buffers.
-    pub fn implicit(mut component: C) -> Result<Self, String> {
-        let mut io = Io::new();
+    pub fn implicit(component: C) -> Result<Self, String> {
+        Self::implicit_on(component, 1)
+    }
+
+    /// As [`AutoDiff::implicit`], for a component vectorized over `nodes` time nodes.
+    pub fn implicit_on(mut component: C, nodes: usize) -> Result<Self, String> {
+        let mut io = Io::with_nodes(nodes);
         component.setup(&mut io);
         Self::prepared(component, io, true)
     }

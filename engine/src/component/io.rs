@@ -204,12 +204,27 @@ pub struct Io {
     input_len: usize,
     output_len: usize,
     errors: Vec<String>,
+    nodes: usize,
 }
 
 impl Io {
-    /// An empty declaration.
+    /// An empty declaration for a component outside any phase (one node).
     pub fn new() -> Self {
-        Self::default()
+        Self::with_nodes(1)
+    }
+
+    /// An empty declaration for a component vectorized over `nodes` time nodes.
+    pub fn with_nodes(nodes: usize) -> Self {
+        Self {
+            nodes: nodes.max(1),
+            ..Self::default()
+        }
+    }
+
+    /// Number of time nodes the component is vectorized over (1 outside a phase). A
+    /// time-vectorized component sizes its variables with it: `VarSpec::vector(io.nodes(), …)`.
+    pub fn nodes(&self) -> usize {
+        self.nodes.max(1)
     }
 
     fn check_name(&mut self, name: &str) {

@@ -33,6 +33,8 @@ pub struct Problem {
     pub model: Model,
     /// Design variables, objective and constraints, resolved.
     pub targets: Targets,
+    /// The phase's layout, if the problem has one.
+    pub phase: Option<crate::phase::PhaseLayout>,
 }
 
 /// Options of a run.
@@ -62,18 +64,62 @@ impl Problem {
 
     /// Builds from a spec.
     pub fn from_spec(
-        spec: ProblemSpec,
+        mut spec: ProblemSpec,
         source: SourceMap,
         registry: &Registry,
     ) -> Result<Self, SetupError> {
+        let phase = crate::phase::expand(&mut spec, &source)?;
         let model = build_model(&spec, registry, &source)?;
+        if let Some(layout) = &phase {
+            for (state, rate) in &layout.rates {
+                let is_output = model.core.find_source(rate).is_ok_and(|s| {
+                    model.core.sources[s]
+                        .owner
+                        .is_some_and(|o| model.core.slots[o].kind != "phase.collocation")
+                });
+                if !is_output {
+                    let outputs = model
+                        .core
+                        .sources
+                        .iter()
+                        .filter(|s| s.owner.is_some())
+                        .map(|s| s.name.as_str());
+                    return Err(SetupError::Unknown {
+                        location: crate::phase::rate_location(&source, state),
+                        what: format!("output for the rate of state `{state}`"),
+                        name: rate.clone(),
+                        suggestions: crate::error::suggest(rate, outputs),
+                    });
+                }
+            }
+        }
         let targets = Targets::resolve(&spec, &model, &source)?;
         Ok(Self {
             spec,
             source,
             model,
             targets,
+            phase,
         })
+    }
+
+    /// The time series of a phase problem: a header and one row per node.
+    pub fn timeseries(&self) -> Option<(Vec<String>, Vec<Vec<f64>>)> {
+        let layout = self.phase.as_ref()?;
+        let core = &self.model.core;
+        let mut columns = layout.columns.clone();
+        columns.extend(self.spec.outputs.iter().cloned());
+        let series: Vec<Vec<f64>> = columns
+            .iter()
+            .map(|c| match core.resolve(c) {
+                Ok(r) if r.size == layout.nodes => core.values[core.global_range(&r)].to_vec(),
+                _ => vec![f64::NAN; layout.nodes],
+            })
+            .collect();
+        let rows = (0..layout.nodes)
+            .map(|k| series.iter().map(|s| s[k]).collect())
+            .collect();
+        Some((columns, rows))
     }
 
     /// Runs the driver the spec names.

@@ -53,44 +53,47 @@ pub fn build_model(
                 ),
             ));
         }
-        let discipline = registry.build(&c.kind, &c.options).map_err(|e| match e {
-            BuildError::UnknownType { name, suggestions } => SetupError::Unknown {
-                location: map.locate(&format!("{here}.type")),
-                what: "component type".into(),
-                name,
-                suggestions,
-            },
-            BuildError::Options { path, message } => {
-                let p = if path.is_empty() {
-                    format!("{here}.options")
-                } else {
-                    format!("{here}.options.{path}")
-                };
-                match serde_message_to_error(&p, &message, map) {
-                    SetupError::Unknown {
-                        location,
-                        name,
-                        suggestions,
-                        ..
-                    } => SetupError::Unknown {
-                        location,
-                        what: format!("option of `{}`", c.kind),
-                        name,
-                        suggestions,
-                    },
-                    other => invalid(
-                        other_location(&other, map, &p),
-                        Some(&c.name),
-                        format!("bad options for `{}`: {message}", c.kind),
-                    ),
+        let nodes = c.nodes.unwrap_or(1);
+        let discipline = registry
+            .build_on(&c.kind, &c.options, nodes)
+            .map_err(|e| match e {
+                BuildError::UnknownType { name, suggestions } => SetupError::Unknown {
+                    location: map.locate(&format!("{here}.type")),
+                    what: "component type".into(),
+                    name,
+                    suggestions,
+                },
+                BuildError::Options { path, message } => {
+                    let p = if path.is_empty() {
+                        format!("{here}.options")
+                    } else {
+                        format!("{here}.options.{path}")
+                    };
+                    match serde_message_to_error(&p, &message, map) {
+                        SetupError::Unknown {
+                            location,
+                            name,
+                            suggestions,
+                            ..
+                        } => SetupError::Unknown {
+                            location,
+                            what: format!("option of `{}`", c.kind),
+                            name,
+                            suggestions,
+                        },
+                        other => invalid(
+                            other_location(&other, map, &p),
+                            Some(&c.name),
+                            format!("bad options for `{}`: {message}", c.kind),
+                        ),
+                    }
                 }
-            }
-            BuildError::Setup(message) => invalid(
-                map.locate(&format!("{here}.options")),
-                Some(&c.name),
-                message,
-            ),
-        })?;
+                BuildError::Setup(message) => invalid(
+                    map.locate(&format!("{here}.options")),
+                    Some(&c.name),
+                    message,
+                ),
+            })?;
         let n_in = discipline.io().input_len();
         let nnz = discipline.pattern().nnz();
         slots.push(Slot {

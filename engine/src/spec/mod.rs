@@ -5,10 +5,15 @@
 
 mod coupling;
 mod driver;
+mod phase;
 mod values;
 
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
 pub use driver::{DriverSpec, MonolithicStart, OptimizerSpec, TotalsMode};
+pub use phase::{
+    linear_guess, ControlSpec, DurationSpec, ParameterSpec, PhaseObjective, PhaseSpec, StateSpec,
+    TranscriptionSpec,
+};
 pub use values::{ValueSpec, Values};
 
 use indexmap::IndexMap;
@@ -25,6 +30,7 @@ pub struct ProblemSpec {
     #[serde(default)]
     pub description: String,
     /// The components, in execution-preference order.
+    #[serde(default)]
     pub components: Vec<ComponentSpec>,
     /// Explicit connections from outputs to inputs (besides promotions).
     #[serde(default)]
@@ -53,6 +59,9 @@ pub struct ProblemSpec {
     /// Extra variables to record in the report.
     #[serde(default)]
     pub outputs: Vec<String>,
+    /// A trajectory phase; it adds its components, design variables, defects and objective.
+    #[serde(default)]
+    pub phase: Option<PhaseSpec>,
     /// Facts about the problem for tests and reports (published optimum, source).
     #[serde(default)]
     pub metadata: Metadata,
@@ -88,6 +97,9 @@ pub struct ComponentSpec {
     /// Variables to promote to the model level: names, or `"*"` for all.
     #[serde(default)]
     pub promotes: Vec<String>,
+    /// Time nodes the component is vectorized over (set by a phase; 1 outside one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nodes: Option<usize>,
 }
 
 /// A connection from an output to an input.

@@ -1,0 +1,214 @@
+//! The components a phase adds to its model: the time grid, the collocation defects and the
+//! quadrature of an integral objective. They are ordinary generic components, so their partials
+//! and second derivatives come from the same AD as any discipline's.
+
+use super::transcription::Coo;
+use crate::component::{
+    ComputeError, ExplicitComponent, Input, Inputs, Io, Output, Outputs, Sparsity, VarSpec,
+};
+use crate::registry::Registry;
+use crate::scalar::Scalar;
+use schemars::JsonSchema;
+use serde::Deserialize;
+
+/// Options of `phase.time`.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct TimeOptions {
+    /// Normalized node times in [0, 1].
+    pub tau: Vec<f64>,
+    /// Time at the phase's start, s.
+    pub initial_time: f64,
+}
+
+/// `time = t₀ + τ · duration` at every node.
+#[derive(Clone, Debug)]
+pub struct PhaseTime {
+    options: TimeOptions,
+    h: Option<(Input, Output)>,
+}
+
+impl ExplicitComponent for PhaseTime {
+    fn setup(&mut self, io: &mut Io) {
+        let d = io.add_input(
+            "duration",
+            VarSpec::scalar(1.0).units("s").describe("phase duration"),
+        );
+        let t = io.add_output(
+            "time",
+            VarSpec::vector(self.options.tau.len(), 0.0)
+                .units("s")
+                .describe("time at each node"),
+        );
+        self.h = Some((d, t));
+    }
+
+    fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
+        let (d, t) = self.h.ok_or_else(|| ComputeError::new("setup not run"))?;
+        let duration = i.scalar(d);
+        for (tk, &tau) in o[t].iter_mut().zip(&self.options.tau) {
+            *tk = duration * tau + self.options.initial_time;
+        }
+        Ok(())
+    }
+}
+
+/// One state of `phase.collocation`: its name and the output that is its rate.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CollocatedState {
+    /// State name (an input, one value per node).
+    pub state: String,
+    /// Rate name (an input, one value per node).
+    pub rate: String,
+    /// The state's units (its rate's are these per second).
+    #[serde(default)]
+    pub units: Option<String>,
+}
+
+/// Options of `phase.collocation`.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct CollocationOptions {
+    /// The states and their rates.
+    pub states: Vec<CollocatedState>,
+    /// Defect matrix on states.
+    pub a: Coo,
+    /// Defect matrix on rates, multiplied by the duration.
+    pub b: Coo,
+}
+
+/// Defects `A X − duration · B F` for every state.
+#[derive(Clone, Debug)]
+pub struct Collocation {
+    options: CollocationOptions,
+    h: Vec<(Input, Input, Output)>,
+    duration: Option<Input>,
+}
+
+fn coo_sparsity(m: &Coo) -> Sparsity {
+    Sparsity::Coo {
+        rows: m.rows.clone(),
+        cols: m.cols.clone(),
+    }
+}
+
+impl ExplicitComponent for Collocation {
+    fn setup(&mut self, io: &mut Io) {
+        let (nd, n) = (self.options.a.nrows, self.options.a.ncols);
+        let d = io.add_input("duration", VarSpec::scalar(1.0).units("s"));
+        self.h.clear();
+        for s in &self.options.states {
+            let rate_units = s.units.as_ref().map(|u| format!("({u})/s"));
+            let x = io.add_input(
+                &s.state,
+                VarSpec::vector(n, 0.0)
+                    .maybe_units(s.units.as_deref())
+                    .describe("state at each node"),
+            );
+            let f = io.add_input(
+                &s.rate,
+                VarSpec::vector(n, 0.0)
+                    .maybe_units(rate_units.as_deref())
+                    .describe("its rate at each node"),
+            );
+            let def = io.add_output(
+                &format!("{}_defect", s.state),
+                VarSpec::vector(nd, 0.0).describe("collocation defects"),
+            );
+            io.declare_partials(def, x, coo_sparsity(&self.options.a));
+            io.declare_partials(def, f, coo_sparsity(&self.options.b));
+            io.declare_partials(def, d, Sparsity::Dense);
+            self.h.push((x, f, def));
+        }
+        self.duration = Some(d);
+    }
+
+    fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
+        let d = self
+            .duration
+            .ok_or_else(|| ComputeError::new("setup not run"))?;
+        let duration = i.scalar(d);
+        let nd = self.options.a.nrows;
+        let mut bf = vec![S::constant(0.0); nd];
+        for &(x, f, def) in &self.h {
+            self.options.b.apply(&i[f], &mut bf);
+            let out = &mut o[def];
+            self.options.a.apply(&i[x], out);
+            for (dk, bk) in out.iter_mut().zip(&bf) {
+                *dk -= duration * *bk;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Options of `phase.quadrature`.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct QuadratureOptions {
+    /// The integrand's name (an input, one value per node).
+    pub integrand: String,
+    /// Quadrature weights, multiplied by the duration.
+    pub weights: Vec<f64>,
+}
+
+/// `∫ L dt ≈ duration · Σ wₖ Lₖ`, written to `<integrand>_integral`.
+#[derive(Clone, Debug)]
+pub struct Quadrature {
+    options: QuadratureOptions,
+    h: Option<(Input, Input, Output)>,
+}
+
+impl ExplicitComponent for Quadrature {
+    fn setup(&mut self, io: &mut Io) {
+        let d = io.add_input("duration", VarSpec::scalar(1.0).units("s"));
+        let l = io.add_input(
+            &self.options.integrand,
+            VarSpec::vector(self.options.weights.len(), 0.0),
+        );
+        let j = io.add_output(
+            &format!("{}_integral", self.options.integrand),
+            VarSpec::scalar(0.0),
+        );
+        self.h = Some((d, l, j));
+    }
+
+    fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
+        let (d, l, j) = self.h.ok_or_else(|| ComputeError::new("setup not run"))?;
+        let mut sum = S::constant(0.0);
+        for (&w, &v) in self.options.weights.iter().zip(&i[l]) {
+            sum += v * w;
+        }
+        o.set(j, sum * i.scalar(d));
+        Ok(())
+    }
+}
+
+/// Registers the phase's components.
+pub fn register(registry: &mut Registry) {
+    registry.register_explicit(
+        "phase.time",
+        "time at each node of a phase: t₀ + τ·duration",
+        |options: TimeOptions| Ok(PhaseTime { options, h: None }),
+    );
+    registry.register_explicit(
+        "phase.collocation",
+        "collocation defects A·X − duration·B·F of a phase's states",
+        |options: CollocationOptions| {
+            if options.a.nrows != options.b.nrows || options.a.ncols != options.b.ncols {
+                return Err("the defect matrices differ in shape".into());
+            }
+            Ok(Collocation {
+                options,
+                h: Vec::new(),
+                duration: None,
+            })
+        },
+    );
+    registry.register_explicit(
+        "phase.quadrature",
+        "an integral over a phase: duration·Σ wₖ Lₖ",
+        |options: QuadratureOptions| Ok(Quadrature { options, h: None }),
+    );
+}

@@ -1,0 +1,324 @@
+//! From a phase to components, design variables, constraints and an objective.
+
+use super::transcription::{self, Grid};
+use crate::error::{Location, SetupError};
+use crate::spec::{
+    linear_guess, ComponentSpec, ConstraintSpec, DesignVariableSpec, DriverSpec, DurationSpec,
+    MonolithicStart, ObjectiveOptions, ObjectiveSpec, PhaseSpec, ProblemSpec, TranscriptionSpec,
+    ValueSpec, Values,
+};
+use crate::yaml::SourceMap;
+use serde_json::json;
+
+/// What the report and the time series need to know about an expanded phase.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PhaseLayout {
+    /// Number of nodes.
+    pub nodes: usize,
+    /// Normalized node times.
+    pub tau: Vec<f64>,
+    /// Columns of the time series: `time`, the states, the controls.
+    pub columns: Vec<String>,
+    /// States and the outputs that are their rates (for checks).
+    pub rates: Vec<(String, String)>,
+}
+
+fn bad(map: &SourceMap, path: &str, message: String) -> SetupError {
+    SetupError::Invalid {
+        location: map.locate(path),
+        component: None,
+        message,
+    }
+}
+
+fn grid(t: &TranscriptionSpec, map: &SourceMap) -> Result<Grid, SetupError> {
+    let (segments, g) = match *t {
+        TranscriptionSpec::Trapezoidal { segments } => {
+            (segments, transcription::trapezoidal(segments.max(1)))
+        }
+        TranscriptionSpec::HermiteSimpson { segments } => {
+            (segments, transcription::hermite_simpson(segments.max(1)))
+        }
+        TranscriptionSpec::Radau { segments, order } => {
+            if !(1..=12).contains(&order) {
+                return Err(bad(
+                    map,
+                    "phase.transcription.order",
+                    format!("Radau order must be between 1 and 12, found {order}"),
+                ));
+            }
+            (segments, transcription::radau(segments.max(1), order))
+        }
+    };
+    if segments == 0 {
+        return Err(bad(
+            map,
+            "phase.transcription.segments",
+            "a phase needs at least one segment, found 0".into(),
+        ));
+    }
+    Ok(g)
+}
+
+fn bounds_check(
+    map: &SourceMap,
+    path: &str,
+    name: &str,
+    lower: &[f64],
+    upper: &[f64],
+) -> Result<(), SetupError> {
+    if let Some(k) = (0..lower.len()).find(|&k| lower[k] > upper[k]) {
+        return Err(bad(
+            map,
+            path,
+            format!(
+                "`{name}`: lower bound {} is above upper bound {} (node {k}); check its bounds against its fixed initial or final value",
+                lower[k], upper[k]
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Expands the problem's phase (if any) in place; returns the phase's layout.
+pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLayout>, SetupError> {
+    let Some(phase) = spec.phase.take() else {
+        return Ok(None);
+    };
+    let phase: PhaseSpec = phase;
+    if phase.states.is_empty() {
+        return Err(bad(
+            map,
+            "phase.states",
+            "a phase needs at least one state".into(),
+        ));
+    }
+    let g = grid(&phase.transcription, map)?;
+    let n = g.tau.len();
+    let last = n - 1;
+
+    for c in &phase.components {
+        let mut c = c.clone();
+        c.nodes = Some(n);
+        if c.promotes.is_empty() {
+            c.promotes = vec!["*".into()];
+        }
+        spec.components.push(c);
+    }
+    let builtin = |name: &str, kind: &str, options: serde_json::Value| ComponentSpec {
+        name: name.into(),
+        kind: kind.into(),
+        options,
+        promotes: vec!["*".into()],
+        nodes: None,
+    };
+    spec.components.push(builtin(
+        "phase_time",
+        "phase.time",
+        json!({ "tau": g.tau, "initial_time": phase.initial_time }),
+    ));
+    let states: Vec<_> = phase
+        .states
+        .iter()
+        .map(|(name, s)| json!({ "state": name, "rate": s.rate, "units": s.units }))
+        .collect();
+    spec.components.push(builtin(
+        "phase_collocation",
+        "phase.collocation",
+        json!({ "states": states, "a": g.a, "b": g.b }),
+    ));
+
+    match phase.duration {
+        DurationSpec::Fixed(v) => {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(bad(
+                    map,
+                    "phase.duration",
+                    format!("the duration must be positive, found {v}"),
+                ));
+            }
+            spec.inputs
+                .insert("duration".into(), ValueSpec::Plain(Values::One(v)));
+        }
+        DurationSpec::Free {
+            lower,
+            upper,
+            initial,
+        } => {
+            if !(lower > 0.0 && lower <= initial && initial <= upper) {
+                return Err(bad(
+                    map,
+                    "phase.duration",
+                    format!("the duration needs 0 < lower ≤ initial ≤ upper, found {lower}, {initial}, {upper}"),
+                ));
+            }
+            spec.design_variables.insert(
+                "duration".into(),
+                DesignVariableSpec {
+                    lower: Some(Values::One(lower)),
+                    upper: Some(Values::One(upper)),
+                    initial: Some(Values::One(initial)),
+                    reference: Some(Values::One(upper.max(initial))),
+                    ..Default::default()
+                },
+            );
+        }
+    }
+
+    let mut columns = vec!["time".to_string()];
+    let mut rates = Vec::new();
+    for (name, s) in &phase.states {
+        let path = format!("phase.states.{name}");
+        let mut lower = vec![s.lower.unwrap_or(f64::NEG_INFINITY); n];
+        let mut upper = vec![s.upper.unwrap_or(f64::INFINITY); n];
+        if let Some(v) = s.initial {
+            lower[0] = v;
+            upper[0] = v;
+        }
+        if let Some(v) = s.r#final {
+            lower[last] = v;
+            upper[last] = v;
+        }
+        if s.lower.zip(s.upper).is_some_and(|(l, u)| l > u) {
+            return Err(bad(
+                map,
+                &format!("{path}.lower"),
+                format!("state `{name}`: lower bound above upper bound"),
+            ));
+        }
+        for (which, v) in [("initial", s.initial), ("final", s.r#final)] {
+            if let Some(v) = v {
+                if s.lower.is_some_and(|l| v < l) || s.upper.is_some_and(|u| v > u) {
+                    return Err(bad(
+                        map,
+                        &format!("{path}.{which}"),
+                        format!("state `{name}`: its {which} value {v} is outside its bounds"),
+                    ));
+                }
+            }
+        }
+        bounds_check(map, &path, name, &lower, &upper)?;
+        let ends = match &s.guess {
+            Some(v) => v.clone(),
+            None => {
+                let a = s.initial.or(s.r#final).unwrap_or(0.0);
+                vec![a, s.r#final.unwrap_or(a)]
+            }
+        };
+        spec.design_variables.insert(
+            name.clone(),
+            DesignVariableSpec {
+                lower: Some(Values::Many(lower)),
+                upper: Some(Values::Many(upper)),
+                initial: Some(linear_guess(&ends, &g.tau)),
+                reference: s.reference.map(Values::One),
+                ..Default::default()
+            },
+        );
+        spec.constraints.insert(
+            format!("{name}_defect"),
+            ConstraintSpec {
+                equals: Some(Values::One(0.0)),
+                reference: s.reference.map(Values::One),
+                ..Default::default()
+            },
+        );
+        columns.push(name.clone());
+        rates.push((name.clone(), s.rate.clone()));
+    }
+    for (name, c) in &phase.controls {
+        let lower = vec![c.lower.unwrap_or(f64::NEG_INFINITY); n];
+        let upper = vec![c.upper.unwrap_or(f64::INFINITY); n];
+        bounds_check(map, &format!("phase.controls.{name}"), name, &lower, &upper)?;
+        let ends = c.guess.clone().unwrap_or_else(|| {
+            let mid = match (c.lower, c.upper) {
+                (Some(l), Some(u)) => 0.5 * (l + u),
+                (Some(l), None) => l,
+                (None, Some(u)) => u,
+                (None, None) => 0.0,
+            };
+            vec![mid]
+        });
+        spec.design_variables.insert(
+            name.clone(),
+            DesignVariableSpec {
+                lower: Some(Values::Many(lower)),
+                upper: Some(Values::Many(upper)),
+                initial: Some(linear_guess(&ends, &g.tau)),
+                units: c.units.clone(),
+                reference: c.reference.map(Values::One),
+                ..Default::default()
+            },
+        );
+        columns.push(name.clone());
+    }
+    for (name, p) in &phase.parameters {
+        if p.fixed {
+            spec.inputs.insert(
+                name.clone(),
+                ValueSpec::Plain(Values::One(p.initial.unwrap_or(0.0))),
+            );
+        } else {
+            spec.design_variables.insert(
+                name.clone(),
+                DesignVariableSpec {
+                    lower: p.lower.map(Values::One),
+                    upper: p.upper.map(Values::One),
+                    initial: p.initial.map(Values::One),
+                    ..Default::default()
+                },
+            );
+        }
+    }
+    for (name, c) in &phase.path_constraints {
+        spec.constraints.insert(name.clone(), c.clone());
+    }
+    for (name, c) in &phase.initial_constraints {
+        spec.constraints.insert(format!("{name}[0]"), c.clone());
+    }
+    for (name, c) in &phase.final_constraints {
+        spec.constraints
+            .insert(format!("{name}[{last}]"), c.clone());
+    }
+    let o = &phase.objective;
+    let name = match (&o.r#final, &o.integral) {
+        (Some(v), None) => format!("{v}[{last}]"),
+        (None, Some(l)) => {
+            spec.components.push(builtin(
+                "phase_integral",
+                "phase.quadrature",
+                json!({ "integrand": l, "weights": g.weights }),
+            ));
+            format!("{l}_integral")
+        }
+        _ => {
+            return Err(bad(
+                map,
+                "phase.objective",
+                "a phase objective names exactly one of `final` or `integral`".into(),
+            ))
+        }
+    };
+    spec.objective = Some(ObjectiveSpec::Full(ObjectiveOptions {
+        name,
+        scaler: None,
+        reference: o.reference,
+        maximize: o.maximize,
+    }));
+    if spec.driver == DriverSpec::Analysis {
+        spec.driver = DriverSpec::Monolithic {
+            initialize: MonolithicStart::Defaults,
+        };
+    }
+    Ok(Some(PhaseLayout {
+        nodes: n,
+        tau: g.tau,
+        columns,
+        rates,
+    }))
+}
+
+/// Where a phase state's rate is declared (for "no such output" errors).
+pub(crate) fn rate_location(map: &SourceMap, state: &str) -> Location {
+    map.locate(&format!("phase.states.{state}.rate"))
+}

@@ -1,0 +1,181 @@
+//! A phase: a time grid, states with their rates, controls, static parameters, path and
+//! boundary constraints and an objective, over components vectorized on the nodes.
+
+use super::{ComponentSpec, ConstraintSpec, Values};
+use indexmap::IndexMap;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// A trajectory phase.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PhaseSpec {
+    /// How the dynamics become constraints.
+    pub transcription: TranscriptionSpec,
+    /// Time at the phase's start, s.
+    #[serde(default)]
+    pub initial_time: f64,
+    /// The duration, s: a number (fixed) or `{lower, upper, initial}` (free).
+    pub duration: DurationSpec,
+    /// Components vectorized over the nodes (promoted to the model level unless told otherwise).
+    pub components: Vec<ComponentSpec>,
+    /// States, by name, each with the output that is its rate.
+    pub states: IndexMap<String, StateSpec>,
+    /// Controls, by name: one value per node.
+    #[serde(default)]
+    pub controls: IndexMap<String, ControlSpec>,
+    /// Static parameters, by name: one value for the whole phase (declare them `shape: []`).
+    #[serde(default)]
+    pub parameters: IndexMap<String, ParameterSpec>,
+    /// Constraints at every node, by output name.
+    #[serde(default)]
+    pub path_constraints: IndexMap<String, ConstraintSpec>,
+    /// Constraints at the first node, by variable name.
+    #[serde(default)]
+    pub initial_constraints: IndexMap<String, ConstraintSpec>,
+    /// Constraints at the last node, by variable name.
+    #[serde(default)]
+    pub final_constraints: IndexMap<String, ConstraintSpec>,
+    /// What to minimize.
+    pub objective: PhaseObjective,
+}
+
+/// The transcription, chosen by `type`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum TranscriptionSpec {
+    /// Trapezoidal collocation.
+    Trapezoidal {
+        /// Number of equal segments.
+        segments: usize,
+    },
+    /// Separated Hermite–Simpson collocation.
+    HermiteSimpson {
+        /// Number of equal segments.
+        segments: usize,
+    },
+    /// Legendre–Gauss–Radau (Radau IIA) collocation on finite elements.
+    Radau {
+        /// Number of equal elements.
+        segments: usize,
+        /// Collocation points per element (3 or more).
+        #[serde(default = "default_order")]
+        order: usize,
+    },
+}
+
+fn default_order() -> usize {
+    3
+}
+
+/// A fixed or free duration.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(untagged)]
+pub enum DurationSpec {
+    /// Fixed, s.
+    Fixed(f64),
+    /// Free, s.
+    Free {
+        /// Lower bound.
+        lower: f64,
+        /// Upper bound.
+        upper: f64,
+        /// Starting value.
+        initial: f64,
+    },
+}
+
+/// A state.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StateSpec {
+    /// The output (of a phase component) that is this state's time derivative.
+    pub rate: String,
+    /// Lower bound at every node.
+    #[serde(default)]
+    pub lower: Option<f64>,
+    /// Upper bound at every node.
+    #[serde(default)]
+    pub upper: Option<f64>,
+    /// Fixed value at the first node (free if absent).
+    #[serde(default)]
+    pub initial: Option<f64>,
+    /// Fixed value at the last node (free if absent).
+    #[serde(default)]
+    pub r#final: Option<f64>,
+    /// Starting guess: `[first, last]`, linear between (default: from initial and final).
+    #[serde(default)]
+    pub guess: Option<Vec<f64>>,
+    /// Units of the state.
+    #[serde(default)]
+    pub units: Option<String>,
+    /// Scaling reference (the state's typical magnitude).
+    #[serde(default, rename = "ref")]
+    pub reference: Option<f64>,
+}
+
+/// A control.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ControlSpec {
+    /// Lower bound at every node.
+    #[serde(default)]
+    pub lower: Option<f64>,
+    /// Upper bound at every node.
+    #[serde(default)]
+    pub upper: Option<f64>,
+    /// Starting guess: `[first, last]`, linear between.
+    #[serde(default)]
+    pub guess: Option<Vec<f64>>,
+    /// Units the bounds and guess are written in.
+    #[serde(default)]
+    pub units: Option<String>,
+    /// Scaling reference.
+    #[serde(default, rename = "ref")]
+    pub reference: Option<f64>,
+}
+
+/// A static parameter: a design variable of one value.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ParameterSpec {
+    /// Lower bound.
+    #[serde(default)]
+    pub lower: Option<f64>,
+    /// Upper bound.
+    #[serde(default)]
+    pub upper: Option<f64>,
+    /// Starting value.
+    #[serde(default)]
+    pub initial: Option<f64>,
+    /// Fixed instead of optimized.
+    #[serde(default)]
+    pub fixed: bool,
+}
+
+/// A phase's objective: one of `final` or `integral`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PhaseObjective {
+    /// Minimize this variable's value at the last node (`time` for minimum time).
+    #[serde(default)]
+    pub r#final: Option<String>,
+    /// Minimize the integral of this output over the phase.
+    #[serde(default)]
+    pub integral: Option<String>,
+    /// Maximize instead.
+    #[serde(default)]
+    pub maximize: bool,
+    /// Scaling reference (the objective's typical magnitude).
+    #[serde(default, rename = "ref")]
+    pub reference: Option<f64>,
+}
+
+/// The values of a guess for `n` nodes at normalized times `tau`.
+pub fn linear_guess(ends: &[f64], tau: &[f64]) -> Values {
+    match ends {
+        [a, b] => Values::Many(tau.iter().map(|t| a + (b - a) * t).collect()),
+        [a] => Values::One(*a),
+        _ => Values::Many(ends.to_vec()),
+    }
+}

@@ -1,0 +1,104 @@
+//! Optimal control: the brachistochrone under every transcription, and bad phase input.
+
+mod common;
+
+/// The known optimum (Dymos documentation; CasADi+IPOPT gives 1.8016031 on Radau N = 10 here).
+const TF: f64 = 1.8016;
+
+fn tf(set: &[&str]) -> (f64, serde_json::Value) {
+    let r = common::run("ocp/brachistochrone.yaml", set);
+    assert_eq!(r.status, "converged", "{set:?}: {}", r.message);
+    (r.objective.unwrap().value, r.metrics)
+}
+
+#[test]
+fn brachistochrone_under_every_transcription() {
+    for t in [
+        "phase.transcription={type: radau, segments: 10, order: 3}",
+        "phase.transcription={type: radau, segments: 5, order: 5}",
+        "phase.transcription={type: trapezoidal, segments: 100}",
+        "phase.transcription={type: hermite_simpson, segments: 30}",
+    ] {
+        let (f, m) = tf(&[t]);
+        assert!((f - TF).abs() < 1e-3, "{t}: t_f = {f}");
+        assert!(
+            m["max_consistency_residual"].as_f64().unwrap() < 1e-6,
+            "{t}"
+        );
+        assert_eq!(m["exact_hessian"], true);
+    }
+    // Radau at 10 elements of degree 3 is high order: it matches CasADi's 1.8016031 closely
+    let (f, _) = tf(&[]);
+    assert!((f - 1.8016031).abs() < 1e-6, "{f}");
+}
+
+#[test]
+fn the_time_series_has_one_row_per_node() {
+    let mut p = common::load("ocp/brachistochrone.yaml", &[]).unwrap();
+    let r = p.run(&Default::default());
+    assert_eq!(r.status, "converged");
+    let (cols, rows) = p.timeseries().unwrap();
+    assert_eq!(cols, vec!["time", "x", "y", "v", "theta"]);
+    assert_eq!(rows.len(), 31);
+    // the boundary conditions hold at the ends
+    let (first, last) = (&rows[0], &rows[30]);
+    assert_eq!(
+        (first[0], first[1], first[2], first[3]),
+        (0.0, 0.0, 10.0, 0.0)
+    );
+    assert!((last[1] - 10.0).abs() < 1e-9 && (last[2] - 5.0).abs() < 1e-9);
+}
+
+fn phase_error(edit: &str, with: &str) -> String {
+    let path = common::problem_path("ocp/brachistochrone.yaml");
+    let text = std::fs::read_to_string(path).unwrap().replace(edit, with);
+    match common::from_text(&text) {
+        Ok(_) => panic!("expected an error after replacing `{edit}`"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn bad_phase_input_is_located() {
+    let e = phase_error(
+        "type: radau, segments: 10, order: 3",
+        "type: radau2, segments: 10",
+    );
+    assert!(
+        e.contains("unknown type `radau2`") && e.contains("radau"),
+        "{e}"
+    );
+    assert!(e.contains("test.yaml:8"), "{e}");
+
+    let e = phase_error("x: { rate: xdot,", "x: { rate: xdott,");
+    assert!(
+        e.contains("`xdott`") && e.contains("did you mean") && e.contains("xdot"),
+        "{e}"
+    );
+    assert!(e.contains("test.yaml:22"), "{e}");
+
+    let e = phase_error(
+        "v: { rate: vdot, initial: 0.0,",
+        "v: { rate: vdot, initial: 0.0, lower: 1.0,",
+    );
+    assert!(
+        e.contains("state `v`") && e.contains("outside its bounds"),
+        "{e}"
+    );
+
+    let e = phase_error(
+        "theta: { lower: 0.01, upper: 179.9,",
+        "theta: { lower: 0.01, upper: -1.0,",
+    );
+    assert!(
+        e.contains("`theta`") && e.contains("above upper bound"),
+        "{e}"
+    );
+
+    let text = "name: t\nphase:\n  transcription: { type: trapezoidal, segments: 4 }\n  duration: 1.0\n  components: []\n  states: {}\n  objective: { final: time }\n";
+    let e = common::from_text(text).unwrap_err().to_string();
+    assert!(
+        e.contains("at least one state") && e.contains("test.yaml:6"),
+        "{e}"
+    );
+}
