@@ -36,7 +36,14 @@ fn mdf_with_ipm_reaches_the_same_optimum() {
 
 #[test]
 fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
-    for rel in ["sellar/mdf.yaml", "sellar/expr.yaml"] {
+    for rel in [
+        "sellar/mdf.yaml",
+        "sellar/expr.yaml",
+        "hs/hs001.yaml",
+        "hs/hs071.yaml",
+        "hs/hs044.yaml",
+        "hs/hs077.yaml",
+    ] {
         let mut p = common::load(rel, &[]).unwrap();
         p.model.run().unwrap();
         let targets = p.targets.clone();
@@ -52,10 +59,15 @@ fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
             .collect();
         let lambda: Vec<f64> = (0..m).map(|k| 0.3 + 0.7 * k as f64).collect();
         let (jr, jc) = nlp.jacobian_structure();
+        let sigma = 0.7;
         let grad_l = |nlp: &mut MonolithicProblem, x: &[f64]| {
             let mut v = vec![0.0; jr.len()];
             nlp.jacobian_values(x, &mut v).unwrap();
             let mut g = vec![0.0; n];
+            nlp.gradient(x, &mut g).unwrap();
+            for gk in g.iter_mut() {
+                *gk *= sigma;
+            }
             for k in 0..v.len() {
                 g[jc[k]] += lambda[jr[k]] * v[k];
             }
@@ -63,7 +75,7 @@ fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
         };
         let (hr, hc) = nlp.hessian_structure().unwrap();
         let mut hv = vec![0.0; hr.len()];
-        nlp.hessian_values(&x, 1.0, &lambda, &mut hv).unwrap();
+        nlp.hessian_values(&x, sigma, &lambda, &mut hv).unwrap();
         let mut dense = vec![0.0; n * n];
         for k in 0..hv.len() {
             assert!(hr[k] >= hc[k], "lower triangle only");

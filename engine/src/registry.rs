@@ -10,8 +10,9 @@ use schemars::JsonSchema;
 use serde::de::DeserializeOwned;
 use std::collections::BTreeMap;
 
-type Constructor =
-    Box<dyn Fn(&serde_json::Value, usize) -> Result<Box<dyn Discipline>, BuildError> + Send + Sync>;
+type Constructor = std::sync::Arc<
+    dyn Fn(&serde_json::Value, usize) -> Result<Box<dyn Discipline>, BuildError> + Send + Sync,
+>;
 
 /// Why a registered type could not be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -39,6 +40,7 @@ pub enum BuildError {
 }
 
 /// One registered type.
+#[derive(Clone)]
 pub struct RegistryEntry {
     /// The YAML `type:` name.
     pub name: String,
@@ -57,8 +59,8 @@ impl std::fmt::Debug for RegistryEntry {
     }
 }
 
-/// The table of component types.
-#[derive(Debug, Default)]
+/// The table of component types (cheap to clone: constructors are shared).
+#[derive(Clone, Debug, Default)]
 pub struct Registry {
     entries: BTreeMap<String, RegistryEntry>,
 }
@@ -137,7 +139,7 @@ impl Registry {
         C: 'static,
     {
         let schema = serde_json::to_value(schemars::schema_for!(O)).unwrap_or_default();
-        let c: Constructor = Box::new(move |options, nodes| {
+        let c: Constructor = std::sync::Arc::new(move |options, nodes| {
             let settings = parse_options::<O>(options)?;
             let component = make(settings).map_err(BuildError::Setup)?;
             adapt(component, nodes).map_err(BuildError::Setup)

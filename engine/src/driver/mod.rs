@@ -7,6 +7,7 @@
 mod analysis;
 mod mdf;
 mod monolithic;
+mod receding;
 mod report;
 mod solve;
 mod targets;
@@ -35,6 +36,10 @@ pub struct Problem {
     pub targets: Targets,
     /// The phase's layout, if the problem has one.
     pub phase: Option<crate::phase::PhaseLayout>,
+    /// The spec as written, before its phase was expanded (receding horizons re-pose it).
+    pub original: ProblemSpec,
+    /// The component types it was built with.
+    pub registry: Registry,
 }
 
 /// Options of a run.
@@ -68,6 +73,7 @@ impl Problem {
         source: SourceMap,
         registry: &Registry,
     ) -> Result<Self, SetupError> {
+        let original = spec.clone();
         let phase = crate::phase::expand(&mut spec, &source)?;
         let model = build_model(&spec, registry, &source)?;
         if let Some(layout) = &phase {
@@ -100,6 +106,8 @@ impl Problem {
             model,
             targets,
             phase,
+            original,
+            registry: registry.clone(),
         })
     }
 
@@ -129,6 +137,7 @@ impl Problem {
             DriverSpec::Analysis => analysis::run(self),
             DriverSpec::Mdf { totals } => mdf::run(self, totals, options),
             DriverSpec::Monolithic { initialize } => monolithic::run(self, initialize, options),
+            DriverSpec::RecedingHorizon(rh) => receding::run(self, &rh, options),
         };
         report.wall_time_s = start.elapsed().as_secs_f64();
         report.warnings = self.model.warnings.clone();

@@ -55,6 +55,10 @@ impl Sparse {
     }
 }
 
+/// An objective computed by an explicit component: (component, output row, the row's partials as
+/// (partial index, variable, unit factor)).
+type ObjectiveFormula = (usize, usize, Vec<(usize, usize, f64)>);
+
 /// The all-at-once NLP of a model and its targets.
 #[derive(Debug)]
 pub struct MonolithicProblem<'a> {
@@ -71,6 +75,11 @@ pub struct MonolithicProblem<'a> {
     jac: Sparse,
     hess: Option<Sparse>,
     hess_buffers: Vec<Vec<f64>>,
+    /// When the objective is an explicit component's output: that component, its row, and the
+    /// row's partials as (partial index, variable, unit factor). The objective is then that
+    /// output's formula of its inputs, not its free variable, so the optimizer cannot lower it
+    /// by breaking consistency.
+    objective_formula: Option<ObjectiveFormula>,
     x0: Vec<f64>,
     /// Model evaluations (residual passes).
     pub evaluations: usize,
@@ -179,6 +188,41 @@ impl<'a> MonolithicProblem<'a> {
                 jac.add(n_residuals + k, v, usize::MAX, usize::MAX, 1.0);
             }
         }
+        let objective_global = {
+            let o = targets.objective.as_ref().expect("checked above");
+            core.global_range(&o.var).start
+        };
+        let mut objective_formula = None;
+        if objective_global >= first_output {
+            if let Some(c) = core
+                .sources
+                .iter()
+                .find(|s| objective_global >= s.offset && objective_global < s.offset + s.size)
+                .and_then(|s| s.owner)
+            {
+                let slot = &core.slots[c];
+                if slot.discipline.kind() == Kind::Explicit {
+                    let row = objective_global - slot.output_offset;
+                    let n_in = slot.discipline.io().input_len();
+                    let mut col_global = vec![(usize::MAX, 0.0); n_in];
+                    for l in &slot.links {
+                        for e in 0..l.size {
+                            col_global[l.local_offset + e] =
+                                (l.global_offset + e, l.conversion.factor);
+                        }
+                    }
+                    let p = slot.discipline.pattern();
+                    let terms = (0..p.nnz())
+                        .filter(|&nz| p.rows[nz] == row)
+                        .filter_map(|nz| {
+                            let (g, f) = col_global[p.cols[nz]];
+                            var_of.get(g).copied().flatten().map(|v| (nz, v, f))
+                        })
+                        .collect();
+                    objective_formula = Some((c, row, terms));
+                }
+            }
+        }
         let hess_buffers = core
             .slots
             .iter()
@@ -206,6 +250,7 @@ impl<'a> MonolithicProblem<'a> {
             jac,
             hess,
             hess_buffers,
+            objective_formula,
             x0,
             evaluations: 0,
             jacobians: 0,
@@ -327,13 +372,36 @@ impl Nlp for MonolithicProblem<'_> {
 
     fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
         self.set(x);
-        Ok(self.objective_sign() * self.model.core.values[self.objective_global()])
+        let sign = self.objective_sign();
+        let g = self.objective_global();
+        let core = &mut self.model.core;
+        match &self.objective_formula {
+            Some((c, row, _)) => {
+                let mut r = vec![0.0; core.slots[*c].output_len];
+                core.component_residuals(*c, &mut r)?;
+                Ok(sign * (core.values[g] - r[*row]))
+            }
+            None => Ok(sign * core.values[g]),
+        }
     }
 
-    fn gradient(&mut self, _x: &[f64], grad: &mut [f64]) -> Result<(), EvalError> {
+    fn gradient(&mut self, x: &[f64], grad: &mut [f64]) -> Result<(), EvalError> {
         grad.fill(0.0);
-        if let Some(v) = self.var_of[self.objective_global()] {
-            grad[v] = self.objective_sign();
+        let sign = self.objective_sign();
+        self.set(x);
+        match &self.objective_formula {
+            Some((c, _, terms)) => {
+                let core = &mut self.model.core;
+                core.linearize_component(*c)?;
+                for &(nz, v, factor) in terms {
+                    grad[v] += sign * factor * core.slots[*c].partials[nz];
+                }
+            }
+            None => {
+                if let Some(v) = self.var_of[self.objective_global()] {
+                    grad[v] = sign;
+                }
+            }
         }
         Ok(())
     }
@@ -377,7 +445,7 @@ impl Nlp for MonolithicProblem<'_> {
     fn hessian_values(
         &mut self,
         x: &[f64],
-        _objective_factor: f64,
+        objective_factor: f64,
         lambda: &[f64],
         values: &mut [f64],
     ) -> Result<(), EvalError> {
@@ -386,6 +454,10 @@ impl Nlp for MonolithicProblem<'_> {
         }
         self.set(x);
         let first = self.first_output;
+        let objective_row = self
+            .objective_formula
+            .as_ref()
+            .map(|(c, row, _)| (*c, *row, objective_factor * self.objective_sign()));
         let core = &mut self.model.core;
         for c in 0..core.slots.len() {
             let range = core.output_range(c);
@@ -394,10 +466,15 @@ impl Nlp for MonolithicProblem<'_> {
             } else {
                 -1.0
             };
-            let w: Vec<f64> = lambda[range.start - first..range.end - first]
+            let mut w: Vec<f64> = lambda[range.start - first..range.end - first]
                 .iter()
                 .map(|l| sign * l)
                 .collect();
+            if let Some((oc, row, weight)) = objective_row {
+                if oc == c {
+                    w[row] += weight;
+                }
+            }
             core.weighted_hessian_component(c, &w, &mut self.hess_buffers[c])?;
         }
         self.hessians += 1;

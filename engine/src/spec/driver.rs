@@ -25,6 +25,27 @@ pub enum DriverSpec {
         #[serde(default)]
         initialize: MonolithicStart,
     },
+    /// A long phase solved as a chain of shorter horizons, each warm-started from the last.
+    RecedingHorizon(RecedingHorizonSpec),
+}
+
+/// Settings of the receding-horizon driver; steps are the phase's segments.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RecedingHorizonSpec {
+    /// Steps in each horizon.
+    pub horizon: usize,
+    /// Steps of each horizon kept in the trajectory (at least `shift`).
+    pub keep: usize,
+    /// Steps the window advances between horizons.
+    pub shift: usize,
+    /// Attempts per horizon before the run stops (warm start, cold start, looser tolerance).
+    #[serde(default = "default_attempts")]
+    pub attempts: usize,
+}
+
+fn default_attempts() -> usize {
+    3
 }
 
 /// The starting values of a monolithic NLP's output variables.
@@ -45,6 +66,7 @@ impl DriverSpec {
             DriverSpec::Analysis => "analysis",
             DriverSpec::Mdf { .. } => "mdf",
             DriverSpec::Monolithic { .. } => "monolithic",
+            DriverSpec::RecedingHorizon(_) => "receding_horizon",
         }
     }
 }
@@ -85,6 +107,22 @@ impl OptimizerSpec {
             OptimizerSpec::Sqp(_) => "sqp",
             OptimizerSpec::Ipm(_) => "ipm",
         }
+    }
+
+    /// The same optimizer with its tolerances loosened by `factor` (a retry's fallback).
+    pub fn loosened(&self, factor: f64) -> Self {
+        let mut o = self.clone();
+        match &mut o {
+            OptimizerSpec::Sqp(s) => {
+                s.tolerance *= factor;
+                s.constraint_tolerance *= factor;
+            }
+            OptimizerSpec::Ipm(s) => {
+                s.tolerance *= factor;
+                s.constraint_tolerance *= factor;
+            }
+        }
+        o
     }
 
     /// The constraint tolerance the optimizer works to.

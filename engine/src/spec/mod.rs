@@ -9,7 +9,7 @@ mod phase;
 mod values;
 
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
-pub use driver::{DriverSpec, MonolithicStart, OptimizerSpec, TotalsMode};
+pub use driver::{DriverSpec, MonolithicStart, OptimizerSpec, RecedingHorizonSpec, TotalsMode};
 pub use phase::{
     linear_guess, ControlSpec, DurationSpec, ParameterSpec, PhaseObjective, PhaseSpec, StateSpec,
     TranscriptionSpec,

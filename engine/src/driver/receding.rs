@@ -1,0 +1,307 @@
+//! The `receding_horizon` driver: a long phase solved as a chain of horizons.
+//!
+//! Each horizon is the phase re-posed over `horizon` steps from the current state (fixed as its
+//! initial value), solved by the monolithic NLP, and warm-started from the previous horizon
+//! shifted by `shift` steps (the tail repeats the last node). The first `keep` steps of each
+//! horizon enter the trajectory; the next horizon starts `shift` steps on and overwrites any
+//! overlap. Final conditions and final constraints apply to the horizon that reaches the
+//! phase's end only. A horizon that fails is retried cold, then with looser tolerances; one that
+//! still fails stops the run with its place in the report, and the trajectory up to it. The
+//! stitched trajectory is then evaluated on the whole phase's model, so the report's defects,
+//! path constraints and objective are those of the full problem.
+
+use super::report::Report;
+use super::{Problem, RunOptions};
+use crate::spec::{
+    DriverSpec, DurationSpec, MonolithicStart, RecedingHorizonSpec, TranscriptionSpec,
+};
+use serde_json::json;
+use std::time::Instant;
+
+fn nodes_per_step(t: &TranscriptionSpec) -> usize {
+    match *t {
+        TranscriptionSpec::Trapezoidal { .. } => 1,
+        TranscriptionSpec::HermiteSimpson { .. } => 2,
+        TranscriptionSpec::Radau { order, .. } => order,
+    }
+}
+
+fn with_segments(t: &TranscriptionSpec, segments: usize) -> TranscriptionSpec {
+    match *t {
+        TranscriptionSpec::Trapezoidal { .. } => TranscriptionSpec::Trapezoidal { segments },
+        TranscriptionSpec::HermiteSimpson { .. } => TranscriptionSpec::HermiteSimpson { segments },
+        TranscriptionSpec::Radau { order, .. } => TranscriptionSpec::Radau { segments, order },
+    }
+}
+
+fn segments(t: &TranscriptionSpec) -> usize {
+    match *t {
+        TranscriptionSpec::Trapezoidal { segments }
+        | TranscriptionSpec::HermiteSimpson { segments }
+        | TranscriptionSpec::Radau { segments, .. } => segments,
+    }
+}
+
+/// One horizon's record.
+#[derive(Clone, Debug, serde::Serialize)]
+struct HorizonRecord {
+    index: usize,
+    start_time: f64,
+    status: String,
+    attempts: usize,
+    iterations: usize,
+    wall_time_s: f64,
+}
+
+/// Runs the chain of horizons.
+pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions) -> Report {
+    let fail = |problem: &Problem, message: String| {
+        super::mdf::base_report(problem, problem.spec.optimizer.name(), "failed", message)
+    };
+    let Some(phase) = problem.original.phase.clone() else {
+        return fail(
+            problem,
+            "the receding_horizon driver needs a `phase`".into(),
+        );
+    };
+    let DurationSpec::Fixed(duration) = phase.duration else {
+        return fail(
+            problem,
+            "the receding_horizon driver needs a fixed phase duration".into(),
+        );
+    };
+    let total = segments(&phase.transcription);
+    if rh.horizon == 0 || rh.shift == 0 || rh.keep < rh.shift || rh.horizon < rh.keep {
+        return fail(
+            problem,
+            format!(
+                "receding_horizon needs 0 < shift ≤ keep ≤ horizon, found shift {}, keep {}, horizon {}",
+                rh.shift, rh.keep, rh.horizon
+            ),
+        );
+    }
+    let step = duration / total as f64;
+    let per = nodes_per_step(&phase.transcription);
+    let full_nodes = total * per + 1;
+    let names: Vec<String> = phase
+        .states
+        .keys()
+        .chain(phase.controls.keys())
+        .cloned()
+        .collect();
+    let mut stitched: Vec<Vec<f64>> = vec![vec![f64::NAN; full_nodes]; names.len()];
+    let mut current: Vec<f64> = phase
+        .states
+        .values()
+        .map(|s| s.initial.unwrap_or(f64::NAN))
+        .collect();
+    let mut previous: Option<Vec<Vec<f64>>> = None;
+    let mut records = Vec::new();
+    let mut start = 0;
+    let mut failure = None;
+    let clock = Instant::now();
+    let count = if total <= rh.horizon {
+        1
+    } else {
+        (total - rh.horizon).div_ceil(rh.shift) + 1
+    };
+    for index in 0..count {
+        let steps = rh.horizon.min(total - start);
+        let last = start + steps == total;
+        let mut spec = problem.original.clone();
+        let mut ph = phase.clone();
+        ph.transcription = with_segments(&phase.transcription, steps);
+        ph.duration = DurationSpec::Fixed(steps as f64 * step);
+        ph.initial_time = phase.initial_time + start as f64 * step;
+        for (k, s) in ph.states.values_mut().enumerate() {
+            if index > 0 {
+                s.initial = Some(current[k]);
+            }
+            if !last {
+                s.r#final = None;
+            }
+        }
+        if index > 0 {
+            ph.initial_constraints.clear();
+        }
+        if !last {
+            ph.final_constraints.clear();
+        }
+        spec.phase = Some(ph);
+        spec.driver = DriverSpec::Monolithic {
+            initialize: MonolithicStart::Analysis,
+        };
+        let t0 = Instant::now();
+        let mut outcome = None;
+        let mut attempts = 0;
+        for attempt in 0..rh.attempts.max(1) {
+            attempts = attempt + 1;
+            let mut s = spec.clone();
+            if attempt >= 2 {
+                s.optimizer = s.optimizer.loosened(100.0);
+            }
+            let mut sub = match Problem::from_spec(s, problem.source.clone(), &problem.registry) {
+                Ok(p) => p,
+                Err(e) => {
+                    outcome = Some(Err(format!("horizon {index} could not be posed: {e}")));
+                    break;
+                }
+            };
+            if attempt == 0 {
+                if let Some(prev) = &previous {
+                    warm_start(&mut sub, &names, prev, rh.shift * per);
+                }
+            }
+            let report = sub.run(&RunOptions::default());
+            if report.status == "converged" {
+                outcome = Some(Ok((sub, report)));
+                break;
+            }
+            outcome = Some(Err(format!(
+                "horizon {index} (t = {:.1} s) ended {}: {}",
+                phase.initial_time + start as f64 * step,
+                report.status,
+                report.message
+            )));
+        }
+        let wall = t0.elapsed().as_secs_f64();
+        match outcome {
+            Some(Ok((sub, report))) => {
+                let values: Vec<Vec<f64>> = names
+                    .iter()
+                    .map(|n| {
+                        let core = &sub.model.core;
+                        core.resolve(n)
+                            .map(|r| core.values[core.global_range(&r)].to_vec())
+                            .unwrap_or_default()
+                    })
+                    .collect();
+                let upto = if last { steps } else { rh.keep.min(steps) };
+                for (k, v) in values.iter().enumerate() {
+                    for j in 0..=upto * per {
+                        if let (Some(dst), Some(&src)) =
+                            (stitched[k].get_mut(start * per + j), v.get(j))
+                        {
+                            *dst = src;
+                        }
+                    }
+                }
+                for (k, cur) in current.iter_mut().enumerate() {
+                    if let Some(&v) = values[k].get(rh.shift.min(steps) * per) {
+                        *cur = v;
+                    }
+                }
+                records.push(HorizonRecord {
+                    index,
+                    start_time: phase.initial_time + start as f64 * step,
+                    status: report.status.clone(),
+                    attempts,
+                    iterations: report.iterations,
+                    wall_time_s: wall,
+                });
+                previous = Some(values);
+            }
+            Some(Err(message)) => {
+                failure = Some((index, message));
+                break;
+            }
+            None => {
+                failure = Some((index, "no attempt was made".into()));
+                break;
+            }
+        }
+        if options.verbose {
+            let done = index + 1;
+            let elapsed = clock.elapsed().as_secs_f64();
+            let left = elapsed / done as f64 * (count - done) as f64;
+            println!(
+                "horizon {done}/{count}  t = {:.1} s of {:.1} s  {} iterations  {:.2} s  (about {:.1} s left)",
+                phase.initial_time + (start + steps) as f64 * step,
+                phase.initial_time + duration,
+                records.last().map_or(0, |r| r.iterations),
+                wall,
+                left
+            );
+        }
+        if last {
+            break;
+        }
+        start += rh.shift;
+    }
+    finish(problem, &names, &stitched, records, failure)
+}
+
+/// Sets the horizon's state and control guesses to the previous solution shifted by `offset`
+/// nodes, repeating the last node at the tail.
+fn warm_start(sub: &mut Problem, names: &[String], previous: &[Vec<f64>], offset: usize) {
+    for (name, prev) in names.iter().zip(previous) {
+        if let Some(d) = sub.targets.design.iter_mut().find(|d| &d.name == name) {
+            let n = d.var.size;
+            let guess: Vec<f64> = (0..n)
+                .map(|j| prev.get(offset + j).or(prev.last()).copied().unwrap_or(0.0))
+                .collect();
+            // the first node is fixed by the initial condition: keep the bounds' value there
+            let mut guess = guess;
+            if d.lower[0] == d.upper[0] {
+                guess[0] = d.lower[0];
+            }
+            d.initial = Some(guess);
+        }
+    }
+}
+
+/// Evaluates the stitched trajectory on the whole phase's model and reports it.
+fn finish(
+    problem: &mut Problem,
+    names: &[String],
+    stitched: &[Vec<f64>],
+    records: Vec<HorizonRecord>,
+    failure: Option<(usize, String)>,
+) -> Report {
+    for (name, values) in names.iter().zip(stitched) {
+        if let Ok(r) = problem.model.core.resolve(name) {
+            let g = problem.model.core.global_range(&r);
+            for (dst, &v) in problem.model.core.values[g].iter_mut().zip(values) {
+                if v.is_finite() {
+                    *dst = v;
+                }
+            }
+        }
+    }
+    let evaluation = problem.model.run();
+    let (status, message) = match (&failure, &evaluation) {
+        (Some((index, m)), _) => (
+            "failed".to_string(),
+            format!("stopped at horizon {index}: {m}"),
+        ),
+        (None, Err(e)) => (
+            "failed".to_string(),
+            format!("the stitched trajectory does not evaluate: {e}"),
+        ),
+        (None, Ok(_)) => (
+            "converged".to_string(),
+            format!("{} horizons converged", records.len()),
+        ),
+    };
+    let max_defect = problem
+        .targets
+        .constraints
+        .iter()
+        .filter(|c| c.name.ends_with("_defect"))
+        .flat_map(|c| {
+            let core = &problem.model.core;
+            core.values[core.global_range(&c.var)].to_vec()
+        })
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    let iterations = records.iter().map(|r| r.iterations).sum();
+    let mut report =
+        super::mdf::base_report(problem, problem.spec.optimizer.name(), &status, message);
+    report.iterations = iterations;
+    report.counts.model_evaluations = records.len();
+    report.metrics = json!({
+        "horizons": records,
+        "max_defect": max_defect,
+        "failed_horizon": failure.as_ref().map(|f| f.0),
+    });
+    report
+}

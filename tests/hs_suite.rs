@@ -1,0 +1,77 @@
+//! The Hock–Schittkowski suite (problems/hs/, 67 problems with their published optima in
+//! `metadata.known_optimum`): `sqp` under `mdf` and `ipm` under `monolithic` (exact Hessians),
+//! each against the published optimum to 1e-6 relative. Prints the table.
+
+mod common;
+
+struct Row {
+    name: String,
+    sqp: (f64, String, usize),
+    ipm: (f64, String, usize),
+    optimum: f64,
+}
+
+fn close(f: f64, optimum: f64) -> bool {
+    (f - optimum).abs() <= 1e-6 * optimum.abs().max(1.0)
+}
+
+#[test]
+fn hock_schittkowski_suite() {
+    let problems: Vec<String> = common::all_problems()
+        .into_iter()
+        .filter(|p| p.starts_with("hs/"))
+        .collect();
+    assert!(problems.len() >= 30, "{} problems", problems.len());
+    let mut rows = Vec::new();
+    for rel in &problems {
+        let optimum = common::load(rel, &[])
+            .unwrap()
+            .spec
+            .metadata
+            .known_optimum
+            .unwrap_or_else(|| panic!("{rel} has no known_optimum"));
+        let solve = |set: &[&str]| {
+            let r = common::run(rel, set);
+            (
+                r.objective.map_or(f64::NAN, |o| o.value),
+                r.status,
+                r.iterations,
+            )
+        };
+        rows.push(Row {
+            name: rel
+                .trim_start_matches("hs/")
+                .trim_end_matches(".yaml")
+                .to_string(),
+            sqp: solve(&[]),
+            ipm: solve(&["driver={type: monolithic}", "optimizer={type: ipm}"]),
+            optimum,
+        });
+    }
+    println!(
+        "{:<8} {:>16} {:>16} {:>5} {:>16} {:>5}",
+        "problem", "f*", "sqp f", "iter", "ipm f", "iter"
+    );
+    let (mut sqp_ok, mut ipm_ok) = (0, 0);
+    for r in &rows {
+        let s = close(r.sqp.0, r.optimum);
+        let i = close(r.ipm.0, r.optimum);
+        sqp_ok += s as usize;
+        ipm_ok += i as usize;
+        println!(
+            "{:<8} {:>16.9e} {:>16.9e}{} {:>5} {:>16.9e}{} {:>5}",
+            r.name,
+            r.optimum,
+            r.sqp.0,
+            if s { " " } else { "*" },
+            r.sqp.2,
+            r.ipm.0,
+            if i { " " } else { "*" },
+            r.ipm.2
+        );
+    }
+    let n = rows.len();
+    println!("sqp: {sqp_ok}/{n} within 1e-6 of the published optimum; ipm: {ipm_ok}/{n}");
+    assert!(sqp_ok * 10 >= n * 8, "sqp solved {sqp_ok} of {n}");
+    assert!(ipm_ok * 10 >= n * 9, "ipm solved {ipm_ok} of {n}");
+}

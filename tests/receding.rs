@@ -1,0 +1,58 @@
+//! The receding-horizon driver on the regulator, against the all-at-once solution of the same
+//! phase and against the analytic LQR solution.
+
+mod common;
+
+/// x(t) = cosh(T − t)/cosh(T) for ẋ = u, min ∫ x² + u², x(0) = 1, free end, T = 20 s.
+fn exact(t: f64) -> f64 {
+    (20.0 - t).cosh() / 20f64.cosh()
+}
+
+#[test]
+fn receding_horizon_matches_the_all_at_once_solution() {
+    let mut rh = common::load("ocp/regulator.yaml", &[]).unwrap();
+    let r = rh.run(&Default::default());
+    assert_eq!(r.status, "converged", "{}", r.message);
+    // the stitched trajectory satisfies the dynamics at every node of the whole phase
+    assert!(
+        r.metrics["max_defect"].as_f64().unwrap() < 1e-8,
+        "{}",
+        r.metrics["max_defect"]
+    );
+    assert_eq!(r.metrics["horizons"].as_array().unwrap().len(), 16);
+    let (_, rows_rh) = rh.timeseries().unwrap();
+
+    let mut all = common::load("ocp/regulator.yaml", &["driver={type: monolithic}"]).unwrap();
+    let a = all.run(&Default::default());
+    assert_eq!(a.status, "converged", "{}", a.message);
+    let (_, rows_all) = all.timeseries().unwrap();
+    assert_eq!(rows_rh.len(), rows_all.len());
+
+    // Each 5 s horizon ends free, so its solution is cosh(H − τ)/cosh(H) times its initial
+    // state: relative to the infinite-horizon e^(−τ) it errs by about e^(−2(H − τ)) over the
+    // kept τ ≤ 1 s, i.e. e^(−8) ≈ 3.4e-4 per horizon, compounding on a state that halves every
+    // 0.7 s. The largest absolute gap it allows is about 3.4e-4 · max_k k·e^(−k) ≈ 1.3e-4; the
+    // test allows 1e-3.
+    let mut worst: f64 = 0.0;
+    for (p, q) in rows_rh.iter().zip(&rows_all) {
+        worst = worst.max((p[1] - q[1]).abs());
+        // both agree with the analytic solution where the horizon end does not reach
+        if p[0] < 10.0 {
+            assert!(
+                (q[1] - exact(q[0])).abs() < 1e-6,
+                "all-at-once at t = {}",
+                q[0]
+            );
+        }
+    }
+    assert!(worst < 1e-3, "largest state difference {worst}");
+    // the chained cost is within the same bound of tanh(20) = 1
+    assert!((r.objective.unwrap().value - 1.0).abs() < 1e-3);
+}
+
+#[test]
+fn bad_receding_settings_are_a_failed_status() {
+    let r = common::run("ocp/regulator.yaml", &["driver.keep=5"]);
+    assert_eq!(r.status, "failed");
+    assert!(r.message.contains("shift ≤ keep"), "{}", r.message);
+}
