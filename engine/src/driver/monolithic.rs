@@ -70,6 +70,8 @@ pub struct MonolithicProblem<'a> {
     var_of: Vec<Option<usize>>,
     first_output: usize,
     n_residuals: usize,
+    /// Equation rows of each output (global index): (row, sign of its component's partials).
+    eq_rows: Vec<Vec<(usize, f64)>>,
     /// Global indices of the constraint elements.
     constraint_globals: Vec<usize>,
     jac: Sparse,
@@ -87,6 +89,10 @@ pub struct MonolithicProblem<'a> {
     pub jacobians: usize,
     /// Hessian evaluations.
     pub hessians: usize,
+    /// Wall time spent in Jacobian evaluations, s.
+    pub jacobian_time: f64,
+    /// Wall time spent in Hessian evaluations, s.
+    pub hessian_time: f64,
 }
 
 impl<'a> MonolithicProblem<'a> {
@@ -113,25 +119,65 @@ impl<'a> MonolithicProblem<'a> {
             }
         }
         let n_design = globals.len();
+        // an explicit component's output that no component reads needs no variable: where it is
+        // constrained, its formula is the constraint row itself
+        let mut read = vec![false; core.sources.len()];
+        for slot in &core.slots {
+            for l in &slot.links {
+                read[l.source] = true;
+            }
+        }
+        let mut leaf = vec![false; nglob];
+        for (k, src) in core.sources.iter().enumerate().skip(core.independents) {
+            let explicit = src
+                .owner
+                .is_some_and(|o| core.slots[o].discipline.kind() == Kind::Explicit);
+            if explicit && !read[k] {
+                for g in src.offset..src.offset + src.size {
+                    leaf[g] = true;
+                }
+            }
+        }
+        // equation rows of each output: (row, sign of the component's partials in that row)
+        let mut eq_rows: Vec<Vec<(usize, f64)>> = vec![Vec::new(); nglob];
+        let mut n_residuals = 0;
         for (g, v) in var_of.iter_mut().enumerate().skip(first_output) {
+            if leaf[g] {
+                continue;
+            }
             *v = Some(globals.len());
             globals.push(g);
+            let owner = core
+                .sources
+                .iter()
+                .find(|s| g >= s.offset && g < s.offset + s.size)
+                .and_then(|s| s.owner)
+                .expect("outputs have owners");
+            let sign = match core.slots[owner].discipline.kind() {
+                Kind::Implicit => 1.0,
+                Kind::Explicit => -1.0,
+            };
+            eq_rows[g].push((n_residuals, sign));
+            n_residuals += 1;
         }
-        let n_residuals = nglob - first_output;
         let constraint_globals: Vec<usize> = targets
             .constraints
             .iter()
             .flat_map(|c| core.global_range(&c.var))
             .collect();
+        for (k, &g) in constraint_globals.iter().enumerate() {
+            if leaf[g] {
+                eq_rows[g].push((n_residuals + k, 1.0));
+            }
+        }
 
-        // Jacobian: residual rows (row r ↔ output global first_output + r), then constraints
+        // Jacobian: residual rows of non-leaf outputs, then the constraint rows
         let mut jac = Sparse::default();
         let mut hess = Some(Sparse::default());
         for (c, slot) in core.slots.iter().enumerate() {
             let d = &slot.discipline;
             let n_in = d.io().input_len();
             let implicit = d.kind() == Kind::Implicit;
-            let sign = if implicit { 1.0 } else { -1.0 };
             let mut col_global = vec![(usize::MAX, 0.0); n_in];
             for l in &slot.links {
                 for e in 0..l.size {
@@ -145,18 +191,21 @@ impl<'a> MonolithicProblem<'a> {
                     (slot.output_offset + j - n_in, 1.0)
                 }
             };
-            let row0 = slot.output_offset - first_output;
             if !implicit {
                 for r in 0..slot.output_len {
-                    let v = var_of[slot.output_offset + r].expect("outputs are variables");
-                    jac.add(row0 + r, v, c, usize::MAX, 1.0);
+                    let g = slot.output_offset + r;
+                    if let (Some(v), Some(&(row, _))) = (var_of[g], eq_rows[g].first()) {
+                        jac.add(row, v, c, usize::MAX, 1.0);
+                    }
                 }
             }
             let p = d.pattern();
             for nz in 0..p.nnz() {
                 let (g, factor) = column(p.cols[nz]);
                 if let Some(v) = var_of.get(g).copied().flatten() {
-                    jac.add(row0 + p.rows[nz], v, c, nz, sign * factor);
+                    for &(row, sign) in &eq_rows[slot.output_offset + p.rows[nz]] {
+                        jac.add(row, v, c, nz, sign * factor);
+                    }
                 }
             }
             match (d.hessian_pattern(), hess.as_mut()) {
@@ -246,6 +295,7 @@ impl<'a> MonolithicProblem<'a> {
             var_of,
             first_output,
             n_residuals,
+            eq_rows,
             constraint_globals,
             jac,
             hess,
@@ -255,6 +305,8 @@ impl<'a> MonolithicProblem<'a> {
             evaluations: 0,
             jacobians: 0,
             hessians: 0,
+            jacobian_time: 0.0,
+            hessian_time: 0.0,
         })
     }
 
@@ -283,15 +335,38 @@ impl<'a> MonolithicProblem<'a> {
         Ok(r.iter().fold(0.0, |m, v| m.max(v.abs())))
     }
 
-    fn residuals(&mut self, r: &mut [f64]) -> Result<(), EvalError> {
+    /// Evaluates every component's residuals, writes leaf outputs' values into the model, and
+    /// fills the residual rows of `r` (and, when given, the formula constraint rows of `g`).
+    fn evaluate_rows(&mut self, r: &mut [f64], mut g: Option<&mut [f64]>) -> Result<(), EvalError> {
         let core = &mut self.model.core;
+        let mut full = vec![0.0; core.values.len() - self.first_output];
         for c in 0..core.slots.len() {
             let range = core.output_range(c);
             let rows = range.start - self.first_output..range.end - self.first_output;
-            core.component_residuals(c, &mut r[rows])?;
+            core.component_residuals(c, &mut full[rows])?;
+        }
+        for (k, &value) in full.iter().enumerate() {
+            let gl = self.first_output + k;
+            let rows = &self.eq_rows[gl];
+            match rows.first() {
+                Some(&(row, _)) if row < self.n_residuals => r[row] = value,
+                _ => {
+                    // a leaf output: its value is its formula
+                    core.values[gl] -= value;
+                    if let Some(g) = g.as_deref_mut() {
+                        for &(row, _) in rows {
+                            g[row - self.n_residuals] = core.values[gl];
+                        }
+                    }
+                }
+            }
         }
         self.evaluations += 1;
         Ok(())
+    }
+
+    fn residuals(&mut self, r: &mut [f64]) -> Result<(), EvalError> {
+        self.evaluate_rows(r, None)
     }
 
     /// Number of residual (consistency) rows.
@@ -409,9 +484,12 @@ impl Nlp for MonolithicProblem<'_> {
     fn constraints(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
         self.set(x);
         let nr = self.n_residuals;
-        self.residuals(&mut g[..nr])?;
+        let (residual_rows, constraint_rows) = g.split_at_mut(nr);
+        self.evaluate_rows(residual_rows, Some(constraint_rows))?;
         for (k, &gl) in self.constraint_globals.iter().enumerate() {
-            g[nr + k] = self.model.core.values[gl];
+            if self.var_of[gl].is_some() || gl < self.first_output {
+                constraint_rows[k] = self.model.core.values[gl];
+            }
         }
         Ok(())
     }
@@ -421,6 +499,7 @@ impl Nlp for MonolithicProblem<'_> {
     }
 
     fn jacobian_values(&mut self, x: &[f64], values: &mut [f64]) -> Result<(), EvalError> {
+        let clock = std::time::Instant::now();
         self.set(x);
         let core = &mut self.model.core;
         for c in 0..core.slots.len() {
@@ -435,6 +514,7 @@ impl Nlp for MonolithicProblem<'_> {
                 t.scale * core.slots[t.comp].partials[t.at]
             };
         }
+        self.jacobian_time += clock.elapsed().as_secs_f64();
         Ok(())
     }
 
@@ -452,8 +532,8 @@ impl Nlp for MonolithicProblem<'_> {
         if self.hess.is_none() {
             return Err(EvalError::new("", "a component has no second derivatives"));
         }
+        let clock = std::time::Instant::now();
         self.set(x);
-        let first = self.first_output;
         let objective_row = self
             .objective_formula
             .as_ref()
@@ -461,14 +541,13 @@ impl Nlp for MonolithicProblem<'_> {
         let core = &mut self.model.core;
         for c in 0..core.slots.len() {
             let range = core.output_range(c);
-            let sign = if core.slots[c].discipline.kind() == Kind::Implicit {
-                1.0
-            } else {
-                -1.0
-            };
-            let mut w: Vec<f64> = lambda[range.start - first..range.end - first]
-                .iter()
-                .map(|l| sign * l)
+            let mut w: Vec<f64> = range
+                .map(|gl| {
+                    self.eq_rows[gl]
+                        .iter()
+                        .map(|&(row, sign)| sign * lambda[row])
+                        .sum()
+                })
                 .collect();
             if let Some((oc, row, weight)) = objective_row {
                 if oc == c {
@@ -483,6 +562,7 @@ impl Nlp for MonolithicProblem<'_> {
         for t in &h.terms {
             values[t.entry] += t.scale * self.hess_buffers[t.comp][t.at];
         }
+        self.hessian_time += clock.elapsed().as_secs_f64();
         Ok(())
     }
 
@@ -540,6 +620,7 @@ pub fn run(problem: &mut Problem, initialize: MonolithicStart, options: &RunOpti
         nlp.hessians,
         nlp.num_residuals(),
     );
+    let (jac_time, hess_time) = (nlp.jacobian_time, nlp.hessian_time);
     drop(nlp);
     let mut report = super::mdf::base_report(
         problem,
@@ -557,6 +638,8 @@ pub fn run(problem: &mut Problem, initialize: MonolithicStart, options: &RunOpti
         "max_consistency_residual": consistency,
         "exact_hessian": exact,
         "hessian_evaluations": hessians,
+        "jacobian_time_s": jac_time,
+        "hessian_time_s": hess_time,
         "start": start_note,
         "optimizer_history": result.history,
         "function_evaluations": result.function_evaluations,
