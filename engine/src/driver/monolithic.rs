@@ -133,9 +133,7 @@ impl<'a> MonolithicProblem<'a> {
                 .owner
                 .is_some_and(|o| core.slots[o].discipline.kind() == Kind::Explicit);
             if explicit && !read[k] {
-                for g in src.offset..src.offset + src.size {
-                    leaf[g] = true;
-                }
+                leaf[src.offset..src.offset + src.size].fill(true);
             }
         }
         // equation rows of each output: (row, sign of the component's partials in that row)
