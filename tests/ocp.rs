@@ -102,3 +102,33 @@ fn bad_phase_input_is_located() {
         "{e}"
     );
 }
+
+#[test]
+fn a_floor_and_a_rate_penalty_shape_the_brachistochrone() {
+    let mut p = common::load("ocp/brachistochrone_wall.yaml", &[]).unwrap();
+    let r = p.run(&Default::default());
+    assert_eq!(r.status, "converged", "{}", r.message);
+    let (cols, rows) = p.timeseries().unwrap();
+    let (iy, it) = (
+        cols.iter().position(|c| c == "y").unwrap(),
+        cols.iter().position(|c| c == "time").unwrap(),
+    );
+    let lowest = rows.iter().map(|r| r[iy]).fold(f64::INFINITY, f64::min);
+    assert!(
+        lowest >= 5.0 - 1e-7,
+        "the path constraint holds at every node: {lowest}"
+    );
+    let tf = rows.last().unwrap()[it];
+    // the free optimum dips below y = 5, so the floor must cost time, but little
+    assert!(tf > TF + 1e-4 && tf < TF + 0.01, "t_f = {tf}");
+    // the penalty is small, positive, and enters the objective
+    let j = r.objective.unwrap().value;
+    assert!(j > tf && j < tf + 0.01, "J = {j}, t_f = {tf}");
+    // a second transcription agrees on the constrained optimum
+    let trap = common::run(
+        "ocp/brachistochrone_wall.yaml",
+        &["phase.transcription={type: hermite_simpson, segments: 40}"],
+    );
+    assert_eq!(trap.status, "converged");
+    assert!((trap.objective.unwrap().value - j).abs() < 2e-3);
+}

@@ -469,9 +469,12 @@ fn other_location(e: &SetupError, map: &SourceMap, path: &str) -> Location {
     }
 }
 
-/// The conversion from `from` to `to` units; either missing means dimensionless.
+/// The conversion from `from` to `to` units; either missing means dimensionless, and an input in
+/// units `*` (the engine's built-in phase components) takes its source's units unchanged.
 pub fn unit_conversion(from: Option<&str>, to: Option<&str>) -> Result<Conversion, String> {
     match (from, to) {
+        // an input declared with units `*` takes whatever its source has
+        (_, Some("*")) => Ok(Conversion::identity()),
         (None, None) => Ok(Conversion::identity()),
         (Some(a), Some(b)) if a == b => Ok(Conversion::identity()),
         (Some(a), Some(b)) => conversion(a, b).map_err(|e| e.to_string()),

@@ -188,6 +188,11 @@ impl ExplicitComponent for Quadrature {
 /// Registers the phase's components.
 pub fn register(registry: &mut Registry) {
     registry.register_explicit(
+        "phase.objective",
+        "a phase objective plus control-rate penalties w·∫u̇² dt",
+        |options: PhaseObjectiveOptions| Ok(PhaseObjectiveSum { options, h: None }),
+    );
+    registry.register_explicit(
         "phase.time",
         "time at each node of a phase: t₀ + τ·duration",
         |options: TimeOptions| Ok(PhaseTime { options, h: None }),
@@ -211,4 +216,77 @@ pub fn register(registry: &mut Registry) {
         "an integral over a phase: duration·Σ wₖ Lₖ",
         |options: QuadratureOptions| Ok(Quadrature { options, h: None }),
     );
+}
+
+/// Options of `phase.objective`.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct PhaseObjectiveOptions {
+    /// The base objective's name (a scalar input).
+    pub base: String,
+    /// Element of the base to use (e.g. the last node for a final value).
+    pub base_index: usize,
+    /// Number of elements of the base input.
+    pub base_size: usize,
+    /// Units of the base input.
+    pub base_units: Option<String>,
+    /// Controls with rate penalties: (name, weight).
+    pub penalties: Vec<(String, f64)>,
+    /// Normalized node times in [0, 1].
+    pub tau: Vec<f64>,
+}
+
+/// `J = base + Σ_c w_c ∫ u̇_c² dt`, the rate integral taken by finite differences between nodes:
+/// `Σ_k (u_{k+1} − u_k)² / (duration · Δτ_k)`.
+#[derive(Clone, Debug)]
+pub struct PhaseObjectiveSum {
+    options: PhaseObjectiveOptions,
+    h: Option<(Input, Input, Vec<Input>, Output)>,
+}
+
+impl ExplicitComponent for PhaseObjectiveSum {
+    fn setup(&mut self, io: &mut Io) {
+        let n = self.options.tau.len();
+        let d = io.add_input("duration", VarSpec::scalar(1.0).units("s"));
+        let base = io.add_input(
+            &self.options.base,
+            VarSpec::vector(self.options.base_size.max(1), 0.0)
+                .maybe_units(self.options.base_units.as_deref()),
+        );
+        let controls = self
+            .options
+            .penalties
+            .iter()
+            .map(|(c, _)| io.add_input(c, VarSpec::vector(n, 0.0).units("*")))
+            .collect();
+        let j = io.add_output(
+            "phase_objective",
+            VarSpec::scalar(0.0).describe("objective with control-rate penalties"),
+        );
+        self.h = Some((d, base, controls, j));
+    }
+
+    fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
+        let (d, base, controls, j) = self
+            .h
+            .as_ref()
+            .ok_or_else(|| ComputeError::new("setup not run"))?;
+        let duration = i.scalar(*d);
+        let tau = &self.options.tau;
+        let mut total = i[*base][self.options.base_index];
+        for (h, (_, w)) in controls.iter().zip(&self.options.penalties) {
+            let u = &i[*h];
+            let mut sum = S::constant(0.0);
+            for k in 0..u.len().saturating_sub(1) {
+                let dt = tau[k + 1] - tau[k];
+                if dt > 0.0 {
+                    let du = u[k + 1] - u[k];
+                    sum += du * du / dt;
+                }
+            }
+            total += sum / duration * *w;
+        }
+        o.set(*j, total);
+        Ok(())
+    }
 }

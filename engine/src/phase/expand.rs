@@ -281,7 +281,12 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
             .insert(format!("{name}[{last}]"), c.clone());
     }
     let o = &phase.objective;
-    let name = match (&o.r#final, &o.integral) {
+    let (base, base_index, base_size) = match (&o.r#final, &o.integral) {
+        (Some(v), None) => (v.clone(), last, n),
+        (None, Some(l)) => (format!("{l}_integral"), 0, 1),
+        _ => (String::new(), 0, 0),
+    };
+    let mut name = match (&o.r#final, &o.integral) {
         (Some(v), None) => format!("{v}[{last}]"),
         (None, Some(l)) => {
             spec.components.push(builtin(
@@ -299,6 +304,35 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
             ))
         }
     };
+    let penalties: Vec<(String, f64)> = phase
+        .controls
+        .iter()
+        .filter_map(|(c, spec)| spec.rate_penalty.map(|w| (c.clone(), w)))
+        .collect();
+    if let Some((c, w)) = penalties
+        .iter()
+        .find(|(_, w)| !(w.is_finite() && *w >= 0.0))
+    {
+        return Err(bad(
+            map,
+            &format!("phase.controls.{c}.rate_penalty"),
+            format!("the rate penalty of `{c}` must be a nonnegative number, found {w}"),
+        ));
+    }
+    let base_units = match o.r#final.as_deref() {
+        Some("time") => Some("s".to_string()),
+        Some(v) => phase.states.get(v).and_then(|s| s.units.clone()),
+        None => None,
+    };
+    if !penalties.is_empty() {
+        spec.components.push(builtin(
+            "phase_objective",
+            "phase.objective",
+            json!({ "base": base, "base_index": base_index, "base_size": base_size,
+                    "base_units": base_units, "penalties": penalties, "tau": g.tau }),
+        ));
+        name = "phase_objective".into();
+    }
     spec.objective = Some(ObjectiveSpec::Full(ObjectiveOptions {
         name,
         scaler: None,

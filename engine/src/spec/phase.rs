@@ -133,6 +133,9 @@ pub struct ControlSpec {
     /// Scaling reference.
     #[serde(default, rename = "ref")]
     pub reference: Option<f64>,
+    /// Weight `w` of a penalty `w ∫ u̇² dt` on the control's rate, added to the objective.
+    #[serde(default)]
+    pub rate_penalty: Option<f64>,
 }
 
 /// A static parameter: a design variable of one value.
