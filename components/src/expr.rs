@@ -19,6 +19,7 @@ use schemars::JsonSchema;
 use serde::Deserialize;
 use solstice_engine::expr::Expression;
 use solstice_engine::prelude::*;
+use std::collections::BTreeSet;
 
 /// Declared metadata of one variable of an `expr` component.
 #[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
@@ -44,13 +45,22 @@ pub struct ExprOptions {
     pub variables: IndexMap<String, ExprVariable>,
 }
 
+/// Where a formula's argument comes from.
+#[derive(Clone, Copy, Debug)]
+enum Arg {
+    /// A component input.
+    Input(Input),
+    /// The output of an earlier formula.
+    Local(usize),
+}
+
 /// An `expr` component.
 #[derive(Clone, Debug)]
 pub struct ExprComponent {
     exprs: Vec<Expression>,
     variables: IndexMap<String, ExprVariable>,
-    /// Per formula: the handles of its inputs, and of its output.
-    wiring: Vec<(Vec<Input>, Output)>,
+    /// Per formula: where each of its arguments comes from, its output, and its result length.
+    wiring: Vec<(Vec<Arg>, Output, usize)>,
 }
 
 impl ExprComponent {
@@ -68,9 +78,14 @@ impl ExprComponent {
             if outputs[..k].contains(o) {
                 return Err(format!("output `{o}` is assigned by two formulas"));
             }
-            if let Some(e) = exprs.iter().find(|e| e.inputs().iter().any(|i| i == o)) {
+            // a formula may read the outputs of earlier formulas, never its own or later ones
+            if let Some(e) = exprs[..=k]
+                .iter()
+                .find(|e| e.inputs().iter().any(|i| i == o))
+            {
                 return Err(format!(
-                    "`{o}` is an output, so it cannot be read by `{}`",
+                    "`{o}` is assigned by `{}`, so `{}` (written before it, or itself) cannot read it; order the formulas so each reads only earlier outputs",
+                    exprs[k].text(),
                     e.text()
                 ));
             }
@@ -125,9 +140,10 @@ impl ExplicitComponent for ExprComponent {
         } else {
             Vec::new()
         };
-        for e in &exprs {
+        let local = |name: &str, upto: usize| exprs[..upto].iter().position(|e| e.output() == name);
+        for (k, e) in exprs.iter().enumerate() {
             for name in e.inputs() {
-                if !inputs.contains_key(name) {
+                if local(name, k).is_none() && !inputs.contains_key(name) {
                     match self.spec_for(name, natural_input.clone()) {
                         Ok(spec) => {
                             inputs.insert(name.clone(), io.add_input(name, spec));
@@ -138,14 +154,35 @@ impl ExplicitComponent for ExprComponent {
             }
         }
         self.wiring.clear();
-        for e in &exprs {
-            let handles: Vec<Input> = e.inputs().iter().map(|n| inputs[n]).collect();
-            let lens: Vec<usize> = handles.iter().map(|h| h.size()).collect();
+        // per formula and output element: the (input position, element) pairs it depends on
+        let mut deps: Vec<Vec<BTreeSet<(usize, usize)>>> = Vec::new();
+        for (k, e) in exprs.iter().enumerate() {
+            let mut args = Vec::new();
+            let mut lens = Vec::new();
+            for name in e.inputs() {
+                match local(name, k) {
+                    Some(m) => {
+                        args.push(Arg::Local(m));
+                        lens.push(
+                            self.wiring
+                                .get(m)
+                                .map_or(1, |w: &(Vec<Arg>, Output, usize)| w.1.size()),
+                        );
+                    }
+                    None => match inputs.get(name) {
+                        Some(h) => {
+                            args.push(Arg::Input(*h));
+                            lens.push(h.size());
+                        }
+                        None => return,
+                    },
+                }
+            }
             let len = match e.result_len(&lens) {
                 Ok(l) => l,
                 Err(err) => {
                     io.error(err.to_string());
-                    continue;
+                    return;
                 }
             };
             let natural = if len == 1 { Vec::new() } else { vec![len] };
@@ -153,7 +190,7 @@ impl ExplicitComponent for ExprComponent {
                 Ok(s) => s,
                 Err(m) => {
                     io.error(m);
-                    continue;
+                    return;
                 }
             };
             let out = io.add_output(e.output(), spec);
@@ -163,52 +200,79 @@ impl ExplicitComponent for ExprComponent {
                     e.output(),
                     out.size()
                 ));
-                continue;
+                return;
             }
-            // structural sparsity, one COO block per input
+            let mut mine = vec![BTreeSet::new(); len];
             match e.dependencies(&lens) {
-                Ok(deps) => {
-                    for (k, h) in handles.iter().enumerate() {
-                        let (mut rows, mut cols) = (Vec::new(), Vec::new());
-                        for &(i, input, j) in &deps {
-                            if input == k {
-                                if out.size() == len {
-                                    rows.push(i);
-                                    cols.push(j);
-                                } else {
-                                    // a scalar formula broadcast over a declared vector output
-                                    for r in 0..out.size() {
-                                        rows.push(r);
-                                        cols.push(j);
-                                    }
-                                }
+                Ok(triples) => {
+                    for (i, a, j) in triples {
+                        match args[a] {
+                            Arg::Input(h) => {
+                                mine[i].insert((h.index(), j));
                             }
-                        }
-                        if !rows.is_empty() {
-                            io.declare_partials(out, *h, Sparsity::Coo { rows, cols });
+                            Arg::Local(m) => {
+                                let earlier = &deps[m];
+                                let from = if earlier.len() == 1 {
+                                    &earlier[0]
+                                } else {
+                                    &earlier[j]
+                                };
+                                mine[i].extend(from.iter().copied());
+                            }
                         }
                     }
                 }
-                Err(err) => io.error(err.to_string()),
+                Err(err) => {
+                    io.error(err.to_string());
+                    return;
+                }
             }
-            self.wiring.push((handles, out));
+            // a scalar formula broadcast over a declared vector output touches every element
+            let per_element: Vec<BTreeSet<(usize, usize)>> = if out.size() == len {
+                mine
+            } else {
+                vec![mine[0].clone(); out.size()]
+            };
+            let handles: Vec<Input> = inputs.values().copied().collect();
+            for h in &handles {
+                let (mut rows, mut cols) = (Vec::new(), Vec::new());
+                for (r, set) in per_element.iter().enumerate() {
+                    for &(input, j) in set {
+                        if input == h.index() {
+                            rows.push(r);
+                            cols.push(j);
+                        }
+                    }
+                }
+                if !rows.is_empty() {
+                    io.declare_partials(out, *h, Sparsity::Coo { rows, cols });
+                }
+            }
+            deps.push(per_element);
+            self.wiring.push((args, out, len));
         }
     }
 
     fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
-        for (e, (handles, out)) in self.exprs.iter().zip(&self.wiring) {
-            let args: Vec<&[S]> = handles.iter().map(|h| &i[*h]).collect();
-            let n = out.size();
-            let lens: Vec<usize> = handles.iter().map(|h| h.size()).collect();
-            let len = e
-                .result_len(&lens)
-                .map_err(|err| ComputeError::new(err.to_string()))?;
-            if len == n {
-                e.evaluate(&args, &mut o[*out]);
+        let mut buf: Vec<S> = Vec::new();
+        for (e, (args, out, len)) in self.exprs.iter().zip(&self.wiring) {
+            buf.clear();
+            buf.resize(*len, S::constant(0.0));
+            {
+                let values: Vec<&[S]> = args
+                    .iter()
+                    .map(|a| match *a {
+                        Arg::Input(h) => &i[h],
+                        Arg::Local(m) => &o[self.wiring[m].1],
+                    })
+                    .collect();
+                e.evaluate(&values, &mut buf);
+            }
+            let target = &mut o[*out];
+            if target.len() == buf.len() {
+                target.copy_from_slice(&buf);
             } else {
-                let mut one = [S::constant(0.0)];
-                e.evaluate(&args, &mut one);
-                o[*out].fill(one[0]);
+                target.fill(buf[0]);
             }
         }
         Ok(())
@@ -251,6 +315,51 @@ mod tests {
         let mut jac = vec![0.0; d.pattern().nnz()];
         d.linearize(&x, &[], &mut jac).unwrap();
         assert_eq!(jac.len(), 2 * n);
+    }
+
+    #[test]
+    fn formulas_may_read_earlier_outputs() {
+        let mut d = build(
+            &["q = a*b", "r = q^2 + a", "s = sum(r)"],
+            "{\"a\": {\"shape\": [3]}, \"b\": {\"shape\": [3]}}",
+        );
+        let x = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let mut y = vec![0.0; 7];
+        d.solve(&x, &mut y).unwrap();
+        let q: Vec<f64> = (0..3).map(|k| x[k] * x[k + 3]).collect();
+        let r: Vec<f64> = (0..3).map(|k| q[k] * q[k] + x[k]).collect();
+        assert_eq!(&y[..3], &q[..]);
+        assert_eq!(&y[3..6], &r[..]);
+        assert_eq!(y[6], r.iter().sum::<f64>());
+        // partials through the chain against central differences
+        let p = d.pattern().clone();
+        let mut jac = vec![0.0; p.nnz()];
+        d.linearize(&x, &[], &mut jac).unwrap();
+        let mut dense = vec![0.0; 7 * 6];
+        for k in 0..p.nnz() {
+            dense[p.rows[k] * 6 + p.cols[k]] = jac[k];
+        }
+        for j in 0..6 {
+            let (mut xp, mut xm) = (x, x);
+            xp[j] += 1e-6;
+            xm[j] -= 1e-6;
+            let (mut yp, mut ym) = (vec![0.0; 7], vec![0.0; 7]);
+            d.solve(&xp, &mut yp).unwrap();
+            d.solve(&xm, &mut ym).unwrap();
+            for i in 0..7 {
+                let fd = (yp[i] - ym[i]) / 2e-6;
+                assert!(
+                    (dense[i * 6 + j] - fd).abs() < 1e-6 * fd.abs().max(1.0),
+                    "({i},{j})"
+                );
+            }
+        }
+        // reading a later output is an error
+        let later = ExprComponent::new(ExprOptions {
+            exprs: vec!["y = 2*z".into(), "z = x".into()],
+            variables: Default::default(),
+        });
+        assert!(later.unwrap_err().contains("order the formulas"));
     }
 
     #[test]

@@ -185,8 +185,73 @@ impl ExplicitComponent for Quadrature {
     }
 }
 
+/// Options of `phase.hold`.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct HoldOptions {
+    /// The control's name (its per-segment input is `<control>_segments`).
+    pub control: String,
+    /// Units of the control.
+    pub units: Option<String>,
+    /// Number of segments.
+    pub segments: usize,
+    /// The segment whose value applies at each node.
+    pub segment_of_node: Vec<usize>,
+}
+
+/// A control held constant over each segment: node values from segment values.
+#[derive(Clone, Debug)]
+pub struct Hold {
+    options: HoldOptions,
+    h: Option<(Input, Output)>,
+}
+
+impl ExplicitComponent for Hold {
+    fn setup(&mut self, io: &mut Io) {
+        let o = &self.options;
+        let u = io.add_input(
+            &format!("{}_segments", o.control),
+            VarSpec::vector(o.segments, 0.0)
+                .units("*")
+                .describe("one value per segment"),
+        );
+        let y = io.add_output(
+            &o.control,
+            VarSpec::vector(o.segment_of_node.len(), 0.0)
+                .maybe_units(o.units.as_deref())
+                .describe("the held control at each node"),
+        );
+        if let Some(bad) = o.segment_of_node.iter().find(|&&k| k >= o.segments) {
+            io.error(format!("segment {bad} of {} does not exist", o.segments));
+        }
+        io.declare_partials(
+            y,
+            u,
+            Sparsity::Coo {
+                rows: (0..o.segment_of_node.len()).collect(),
+                cols: o.segment_of_node.clone(),
+            },
+        );
+        self.h = Some((u, y));
+    }
+
+    fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
+        let (u, y) = self.h.ok_or_else(|| ComputeError::new("setup not run"))?;
+        let segs = &i[u];
+        for (yk, &k) in o[y].iter_mut().zip(&self.options.segment_of_node) {
+            *yk = segs[k];
+        }
+        Ok(())
+    }
+}
+
 /// Registers the phase's components.
 pub fn register(registry: &mut Registry) {
+    registry.register_explicit(
+        "phase.hold",
+        "a control held constant over each segment of a phase",
+        |options: HoldOptions| Ok(Hold { options, h: None }),
+    );
     registry.register_explicit(
         "phase.objective",
         "a phase objective plus control-rate penalties w·∫u̇² dt",

@@ -3,9 +3,9 @@
 use super::transcription::{self, Grid};
 use crate::error::{Location, SetupError};
 use crate::spec::{
-    linear_guess, ComponentSpec, ConstraintSpec, DesignVariableSpec, DriverSpec, DurationSpec,
-    MonolithicStart, ObjectiveOptions, ObjectiveSpec, PhaseSpec, ProblemSpec, TranscriptionSpec,
-    ValueSpec, Values,
+    guess_values, ComponentSpec, ConstraintSpec, DesignVariableSpec, DriverSpec, DurationSpec,
+    Guess, MonolithicStart, ObjectiveOptions, ObjectiveSpec, PhaseSpec, ProblemSpec,
+    TranscriptionSpec, ValueSpec, Values,
 };
 use crate::yaml::SourceMap;
 use serde_json::json;
@@ -28,6 +28,14 @@ fn bad(map: &SourceMap, path: &str, message: String) -> SetupError {
         location: map.locate(path),
         component: None,
         message,
+    }
+}
+
+fn segment_count(t: &TranscriptionSpec) -> usize {
+    match *t {
+        TranscriptionSpec::Trapezoidal { segments }
+        | TranscriptionSpec::HermiteSimpson { segments }
+        | TranscriptionSpec::Radau { segments, .. } => segments.max(1),
     }
 }
 
@@ -128,6 +136,10 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
         json!({ "states": states, "a": g.a, "b": g.b }),
     ));
 
+    let duration_guess = match phase.duration {
+        DurationSpec::Fixed(v) => v,
+        DurationSpec::Free { initial, .. } => initial,
+    };
     match phase.duration {
         DurationSpec::Fixed(v) => {
             if !(v.is_finite() && v > 0.0) {
@@ -198,19 +210,27 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
             }
         }
         bounds_check(map, &path, name, &lower, &upper)?;
-        let ends = match &s.guess {
+        let guess = match &s.guess {
             Some(v) => v.clone(),
             None => {
                 let a = s.initial.or(s.r#final).unwrap_or(0.0);
-                vec![a, s.r#final.unwrap_or(a)]
+                Guess::Ends(vec![a, s.r#final.unwrap_or(a)])
             }
         };
+        let initial =
+            guess_values(&guess, &g.tau, phase.initial_time, duration_guess).map_err(|m| {
+                bad(
+                    map,
+                    &format!("{path}.guess"),
+                    format!("state `{name}`: {m}"),
+                )
+            })?;
         spec.design_variables.insert(
             name.clone(),
             DesignVariableSpec {
                 lower: Some(Values::Many(lower)),
                 upper: Some(Values::Many(upper)),
-                initial: Some(linear_guess(&ends, &g.tau)),
+                initial: Some(initial),
                 reference: s.reference.map(Values::One),
                 ..Default::default()
             },
@@ -226,25 +246,54 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
         columns.push(name.clone());
         rates.push((name.clone(), s.rate.clone()));
     }
+    let segments = segment_count(&phase.transcription);
+    let per = (n - 1) / segments;
+    let midpoints: Vec<f64> = (0..segments)
+        .map(|k| (k as f64 + 0.5) / segments as f64)
+        .collect();
     for (name, c) in &phase.controls {
-        let lower = vec![c.lower.unwrap_or(f64::NEG_INFINITY); n];
-        let upper = vec![c.upper.unwrap_or(f64::INFINITY); n];
-        bounds_check(map, &format!("phase.controls.{name}"), name, &lower, &upper)?;
-        let ends = c.guess.clone().unwrap_or_else(|| {
+        let path = format!("phase.controls.{name}");
+        // a held control is one value per segment, spread to the nodes by `phase.hold`
+        let (dv, size, at) = if c.hold {
+            let segment_of_node: Vec<usize> = (0..n)
+                .map(|j| if j == 0 { 0 } else { (j - 1) / per })
+                .collect();
+            spec.components.push(builtin(
+                &format!("phase_hold_{name}"),
+                "phase.hold",
+                json!({ "control": name, "units": c.units, "segments": segments,
+                        "segment_of_node": segment_of_node }),
+            ));
+            (format!("{name}_segments"), segments, midpoints.as_slice())
+        } else {
+            (name.clone(), n, g.tau.as_slice())
+        };
+        let lower = vec![c.lower.unwrap_or(f64::NEG_INFINITY); size];
+        let upper = vec![c.upper.unwrap_or(f64::INFINITY); size];
+        bounds_check(map, &path, name, &lower, &upper)?;
+        let guess = c.guess.clone().unwrap_or_else(|| {
             let mid = match (c.lower, c.upper) {
                 (Some(l), Some(u)) => 0.5 * (l + u),
                 (Some(l), None) => l,
                 (None, Some(u)) => u,
                 (None, None) => 0.0,
             };
-            vec![mid]
+            Guess::Ends(vec![mid])
         });
+        let initial =
+            guess_values(&guess, at, phase.initial_time, duration_guess).map_err(|m| {
+                bad(
+                    map,
+                    &format!("{path}.guess"),
+                    format!("control `{name}`: {m}"),
+                )
+            })?;
         spec.design_variables.insert(
-            name.clone(),
+            dv,
             DesignVariableSpec {
                 lower: Some(Values::Many(lower)),
                 upper: Some(Values::Many(upper)),
-                initial: Some(linear_guess(&ends, &g.tau)),
+                initial: Some(initial),
                 units: c.units.clone(),
                 reference: c.reference.map(Values::One),
                 ..Default::default()

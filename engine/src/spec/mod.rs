@@ -11,8 +11,8 @@ mod values;
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
 pub use driver::{DriverSpec, MonolithicStart, OptimizerSpec, RecedingHorizonSpec, TotalsMode};
 pub use phase::{
-    linear_guess, ControlSpec, DurationSpec, ParameterSpec, PhaseObjective, PhaseSpec, StateSpec,
-    TranscriptionSpec,
+    guess_values, ControlSpec, DurationSpec, Guess, ParameterSpec, PhaseObjective, PhaseSpec,
+    StateSpec, TranscriptionSpec,
 };
 pub use values::{ValueSpec, Values};
 

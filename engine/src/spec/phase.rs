@@ -103,9 +103,10 @@ pub struct StateSpec {
     /// Fixed value at the last node (free if absent).
     #[serde(default)]
     pub r#final: Option<f64>,
-    /// Starting guess: `[first, last]`, linear between (default: from initial and final).
+    /// Starting guess: `[first, last]`, linear between, or a formula in time `t`, s
+    /// (default: from initial and final).
     #[serde(default)]
-    pub guess: Option<Vec<f64>>,
+    pub guess: Option<Guess>,
     /// Units of the state.
     #[serde(default)]
     pub units: Option<String>,
@@ -124,9 +125,12 @@ pub struct ControlSpec {
     /// Upper bound at every node.
     #[serde(default)]
     pub upper: Option<f64>,
-    /// Starting guess: `[first, last]`, linear between.
+    /// Starting guess: `[first, last]`, linear between, or a formula in time `t`, s.
     #[serde(default)]
-    pub guess: Option<Vec<f64>>,
+    pub guess: Option<Guess>,
+    /// Held constant over each segment (one value per segment) instead of one per node.
+    #[serde(default)]
+    pub hold: bool,
     /// Units the bounds and guess are written in.
     #[serde(default)]
     pub units: Option<String>,
@@ -174,11 +178,45 @@ pub struct PhaseObjective {
     pub reference: Option<f64>,
 }
 
-/// The values of a guess for `n` nodes at normalized times `tau`.
-pub fn linear_guess(ends: &[f64], tau: &[f64]) -> Values {
-    match ends {
-        [a, b] => Values::Many(tau.iter().map(|t| a + (b - a) * t).collect()),
-        [a] => Values::One(*a),
-        _ => Values::Many(ends.to_vec()),
+/// A starting guess over a phase.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(untagged)]
+pub enum Guess {
+    /// `[first, last]` (linear between), or one value.
+    Ends(Vec<f64>),
+    /// A formula in time `t` (s), in the `expr` language, e.g. `"3000*cos(0.011*t)"`.
+    Formula(String),
+}
+
+/// The values of a guess at normalized times `tau` of a phase from `t0` lasting `duration`.
+pub fn guess_values(guess: &Guess, tau: &[f64], t0: f64, duration: f64) -> Result<Values, String> {
+    match guess {
+        Guess::Ends(ends) => Ok(match ends.as_slice() {
+            [a, b] => Values::Many(tau.iter().map(|t| a + (b - a) * t).collect()),
+            [a] => Values::One(*a),
+            _ => Values::Many(ends.to_vec()),
+        }),
+        Guess::Formula(text) => {
+            let e = crate::expr::Expression::parse(&format!("guess = {text}"))
+                .map_err(|e| format!("guess formula: {e}"))?;
+            if let Some(other) = e.inputs().iter().find(|n| n.as_str() != "t") {
+                return Err(format!("a guess formula may use only `t`, found `{other}`"));
+            }
+            let t: Vec<f64> = tau.iter().map(|s| t0 + duration * s).collect();
+            let mut out = vec![0.0; t.len()];
+            if e.inputs().is_empty() {
+                let mut one = [0.0];
+                e.evaluate::<f64>(&[], &mut one);
+                out.fill(one[0]);
+            } else {
+                e.evaluate::<f64>(&[&t], &mut out);
+            }
+            if out.iter().any(|v| !v.is_finite()) {
+                return Err(format!(
+                    "the guess formula `{text}` is not finite on the phase"
+                ));
+            }
+            Ok(Values::Many(out))
+        }
     }
 }
