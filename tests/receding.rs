@@ -56,3 +56,28 @@ fn bad_receding_settings_are_a_failed_status() {
     assert_eq!(r.status, "failed");
     assert!(r.message.contains("shift ≤ keep"), "{}", r.message);
 }
+
+#[test]
+fn held_controls_are_warm_started_and_stitched_by_segment() {
+    let set = ["phase.controls.u.hold=true"];
+    let mut rh = common::load("ocp/regulator.yaml", &set).unwrap();
+    let r = rh.run(&Default::default());
+    assert_eq!(r.status, "converged", "{}", r.message);
+    assert!(r.metrics["max_defect"].as_f64().unwrap() < 1e-8);
+    let mut all = common::load(
+        "ocp/regulator.yaml",
+        &["phase.controls.u.hold=true", "driver={type: monolithic}"],
+    )
+    .unwrap();
+    let a = all.run(&Default::default());
+    assert_eq!(a.status, "converged");
+    let (_, p) = rh.timeseries().unwrap();
+    let (_, q) = all.timeseries().unwrap();
+    let worst = p
+        .iter()
+        .zip(&q)
+        .map(|(a, b)| (a[1] - b[1]).abs())
+        .fold(0.0, f64::max);
+    // the same end-effect bound as for node controls (see above)
+    assert!(worst < 1e-3, "{worst}");
+}

@@ -2,7 +2,9 @@
 //! model's current point (as OpenMDAO's `check_partials` does after a run).
 //!
 //! The comparison is dense: an entry that finite differences find nonzero but the declared
-//! sparsity omits is reported too, since a wrong declaration is the commonest partials bug.
+//! sparsity omits is reported too, since a wrong declaration is the commonest partials bug. The
+//! difference's own rounding error (a few ulps of the values differenced, over the step) is taken
+//! off before the comparison, so large-magnitude outputs do not fail on noise.
 
 use crate::component::Kind;
 use crate::model::ModelCore;
@@ -108,7 +110,9 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
             for i in 0..m {
                 let fd = (fp[i] - fm[i]) / (2.0 * step);
                 let a = ad[i * ncols + j];
-                let abs = (a - fd).abs();
+                // the rounding error of the difference itself: a few ulps of the values differenced
+                let noise = 4.0 * f64::EPSILON * fp[i].abs().max(fm[i].abs()) / (2.0 * step);
+                let abs = ((a - fd).abs() - noise).max(0.0);
                 let rel = abs / fd.abs().max(1.0);
                 let wrt = if j < n_in {
                     var_at(io.inputs(), j)

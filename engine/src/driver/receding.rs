@@ -82,14 +82,23 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
     }
     let step = duration / total as f64;
     let per = nodes_per_step(&phase.transcription);
-    let full_nodes = total * per + 1;
-    let names: Vec<String> = phase
+    // what the chain stitches: (design variable, values per step, whether it has an end node)
+    let mut names: Vec<(String, usize, bool)> = phase
         .states
         .keys()
-        .chain(phase.controls.keys())
-        .cloned()
+        .map(|n| (n.clone(), per, true))
         .collect();
-    let mut stitched: Vec<Vec<f64>> = vec![vec![f64::NAN; full_nodes]; names.len()];
+    for (n, c) in &phase.controls {
+        names.push(if c.hold {
+            (format!("{n}_segments"), 1, false)
+        } else {
+            (n.clone(), per, true)
+        });
+    }
+    let mut stitched: Vec<Vec<f64>> = names
+        .iter()
+        .map(|(_, u, end)| vec![f64::NAN; total * u + usize::from(*end)])
+        .collect();
     let mut current: Vec<f64> = phase
         .states
         .values()
@@ -149,7 +158,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             };
             if attempt == 0 {
                 if let Some(prev) = &previous {
-                    warm_start(&mut sub, &names, prev, rh.shift * per);
+                    warm_start(&mut sub, &names, prev, rh.shift);
                 }
             }
             let report = sub.run(&RunOptions::default());
@@ -169,7 +178,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             Some(Ok((sub, report))) => {
                 let values: Vec<Vec<f64>> = names
                     .iter()
-                    .map(|n| {
+                    .map(|(n, _, _)| {
                         let core = &sub.model.core;
                         core.resolve(n)
                             .map(|r| core.values[core.global_range(&r)].to_vec())
@@ -178,9 +187,10 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                     .collect();
                 let upto = if last { steps } else { rh.keep.min(steps) };
                 for (k, v) in values.iter().enumerate() {
-                    for j in 0..=upto * per {
+                    let (_, u, end) = &names[k];
+                    for j in 0..upto * u + usize::from(*end) {
                         if let (Some(dst), Some(&src)) =
-                            (stitched[k].get_mut(start * per + j), v.get(j))
+                            (stitched[k].get_mut(start * u + j), v.get(j))
                         {
                             *dst = src;
                         }
@@ -231,10 +241,16 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
     finish(problem, &names, &stitched, records, failure)
 }
 
-/// Sets the horizon's state and control guesses to the previous solution shifted by `offset`
-/// nodes, repeating the last node at the tail.
-fn warm_start(sub: &mut Problem, names: &[String], previous: &[Vec<f64>], offset: usize) {
-    for (name, prev) in names.iter().zip(previous) {
+/// Sets the horizon's state and control guesses to the previous solution shifted by `shift`
+/// steps, repeating the last value at the tail.
+fn warm_start(
+    sub: &mut Problem,
+    names: &[(String, usize, bool)],
+    previous: &[Vec<f64>],
+    shift: usize,
+) {
+    for ((name, u, _), prev) in names.iter().zip(previous) {
+        let offset = shift * u;
         if let Some(d) = sub.targets.design.iter_mut().find(|d| &d.name == name) {
             let n = d.var.size;
             let guess: Vec<f64> = (0..n)
@@ -253,12 +269,12 @@ fn warm_start(sub: &mut Problem, names: &[String], previous: &[Vec<f64>], offset
 /// Evaluates the stitched trajectory on the whole phase's model and reports it.
 fn finish(
     problem: &mut Problem,
-    names: &[String],
+    names: &[(String, usize, bool)],
     stitched: &[Vec<f64>],
     records: Vec<HorizonRecord>,
     failure: Option<(usize, String)>,
 ) -> Report {
-    for (name, values) in names.iter().zip(stitched) {
+    for ((name, _, _), values) in names.iter().zip(stitched) {
         if let Ok(r) = problem.model.core.resolve(name) {
             let g = problem.model.core.global_range(&r);
             for (dst, &v) in problem.model.core.values[g].iter_mut().zip(values) {
