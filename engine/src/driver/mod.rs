@@ -100,6 +100,15 @@ impl Problem {
             }
         }
         let targets = Targets::resolve(&spec, &model, &source)?;
+        let mut model = model;
+        // the model starts at the design variables' initial values, so an analysis or a partials
+        // check runs where the optimizers will start
+        for d in &targets.design {
+            if let Some(v) = &d.initial {
+                let r = model.core.global_range(&d.var);
+                model.core.values[r].copy_from_slice(v);
+            }
+        }
         Ok(Self {
             spec,
             source,
