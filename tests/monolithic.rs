@@ -5,6 +5,7 @@ mod common;
 
 use solstice_engine::driver::MonolithicProblem;
 use solstice_engine::nlp::Nlp;
+use solstice_engine::spec::ExplicitOutputs;
 
 /// OpenMDAO's MDF optimum (its test suite's `SellarDerivatives`).
 const F_OPT: f64 = 3.183393951640614;
@@ -34,20 +35,65 @@ fn mdf_with_ipm_reaches_the_same_optimum() {
     assert!((r.objective.unwrap().value - F_OPT).abs() < 1e-6);
 }
 
+/// Two substituted outputs that both depend on x and y meet in one component: its mixed second
+/// derivatives land on the same variable pairs through two paths.
+const DIAMOND: &str = r#"
+name: diamond
+components:
+  - name: left
+    type: expr
+    options: { exprs: ["a = x^2*y + sin(y)", "b = exp(0.3*x)*y"] }
+    promotes: ["*"]
+  - name: right
+    type: expr
+    options: { exprs: ["c = a*b + a^2/(1 + b^2)", "d = a - b^3"] }
+    promotes: ["*"]
+inputs: { x: 0.7, y: 1.3 }
+design_variables: { x: { lower: -3.0, upper: 3.0 }, y: { lower: -3.0, upper: 3.0 } }
+objective: c
+constraints: { d: { upper: 1.0 } }
+driver: { type: monolithic }
+optimizer: { type: ipm }
+"#;
+
 #[test]
 fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
-    for rel in [
-        "sellar/mdf.yaml",
-        "sellar/expr.yaml",
-        "hs/hs001.yaml",
-        "hs/hs071.yaml",
-        "hs/hs044.yaml",
-        "hs/hs077.yaml",
-    ] {
-        let mut p = common::load(rel, &[]).unwrap();
-        p.model.run().unwrap();
+    let cases: [(&str, &[&str]); 9] = [
+        ("sellar/mdf.yaml", &[]),
+        ("sellar/expr.yaml", &[]),
+        ("hs/hs001.yaml", &[]),
+        ("hs/hs071.yaml", &[]),
+        ("hs/hs044.yaml", &[]),
+        ("hs/hs077.yaml", &[]),
+        // free final time: defects bilinear in the duration and the rates
+        (
+            "ocp/brachistochrone.yaml",
+            &["phase.transcription.segments=3"],
+        ),
+        (
+            "ocp/brachistochrone_wall.yaml",
+            &["phase.transcription.segments=3"],
+        ),
+        // a chain of substituted outputs (density, lift, drag, rates), held controls
+        (
+            "bench/srhale_horizon_reference.yaml",
+            &["phase.transcription.segments=2", "phase.duration=30"],
+        ),
+    ];
+    for ((rel, set), form) in cases.iter().chain([&(DIAMOND, &[][..])]).flat_map(|c| {
+        [
+            (c, ExplicitOutputs::Substitute),
+            (c, ExplicitOutputs::Variables),
+        ]
+    }) {
+        let mut p = if *rel == DIAMOND {
+            common::from_text(DIAMOND).unwrap()
+        } else {
+            common::load(rel, set).unwrap()
+        };
+        let _ = p.model.run();
         let targets = p.targets.clone();
-        let mut nlp = MonolithicProblem::new(&mut p.model, &targets).unwrap();
+        let mut nlp = MonolithicProblem::new(&mut p.model, &targets, form).unwrap();
         let n = nlp.num_variables();
         let m = nlp.num_constraints();
         // an arbitrary point off the solution, and arbitrary multipliers
@@ -59,6 +105,36 @@ fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
             .collect();
         let lambda: Vec<f64> = (0..m).map(|k| 0.3 + 0.7 * k as f64).collect();
         let (jr, jc) = nlp.jacobian_structure();
+        // the Jacobian (and the gradient as row m) against central differences of the values
+        let mut jv = vec![0.0; jr.len()];
+        nlp.jacobian_values(&x, &mut jv).unwrap();
+        let mut grad = vec![0.0; n];
+        nlp.gradient(&x, &mut grad).unwrap();
+        let mut jd = vec![0.0; (m + 1) * n];
+        for k in 0..jv.len() {
+            jd[jr[k] * n + jc[k]] += jv[k];
+        }
+        jd[m * n..].copy_from_slice(&grad);
+        for j in 0..n {
+            let h = 1e-6 * x[j].abs().max(1.0);
+            let (mut xp, mut xm) = (x.clone(), x.clone());
+            xp[j] += h;
+            xm[j] -= h;
+            let (mut gp, mut gm) = (vec![0.0; m], vec![0.0; m]);
+            nlp.constraints(&xp, &mut gp).unwrap();
+            nlp.constraints(&xm, &mut gm).unwrap();
+            gp.push(nlp.objective(&xp).unwrap());
+            gm.push(nlp.objective(&xm).unwrap());
+            for i in 0..=m {
+                let fd = (gp[i] - gm[i]) / (2.0 * h);
+                let scale = gp[i].abs().max(gm[i].abs()).max(1.0);
+                let ad = jd[i * n + j];
+                assert!(
+                    (ad - fd).abs() <= 1e-6 * fd.abs().max(1.0) + 1e-9 * scale / h,
+                    "{rel} ({form:?}): J[{i}][{j}] AD {ad} FD {fd}"
+                );
+            }
+        }
         let sigma = 0.7;
         let grad_l = |nlp: &mut MonolithicProblem, x: &[f64]| {
             let mut v = vec![0.0; jr.len()];
@@ -95,7 +171,7 @@ fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
                 let ad = dense[i * n + j];
                 assert!(
                     (ad - fd).abs() <= 1e-6 * fd.abs().max(1.0),
-                    "{rel}: H[{i}][{j}] AD {ad} FD {fd}"
+                    "{rel} ({form:?}): H[{i}][{j}] AD {ad} FD {fd}"
                 );
             }
         }

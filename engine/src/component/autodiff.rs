@@ -5,8 +5,8 @@
 //! reused on every linearization. An implicit component's states are found by a damped Newton
 //! iteration on its own residuals, with the Jacobian from the same dual passes.
 
-use super::hessian::{HessianPattern, HessianPlan};
-use super::io::{Inputs, Io, Outputs, PartialWrt};
+use super::hessian::{HessianPattern, HessianPlan, SecondOrder};
+use super::io::{Inputs, Io, Linearity, Outputs, PartialWrt};
 use super::sparsity::{Pattern, Sparsity};
 use super::traits::{ComputeError, Discipline, ExplicitComponent, ImplicitComponent, Kind};
 use nalgebra::{DMatrix, DVector};
@@ -76,7 +76,7 @@ impl<C, K> AutoDiff<C, K> {
         if implicit && io.outputs().is_empty() {
             return Err("an implicit component needs at least one state".into());
         }
-        let pattern = build_pattern(&io, implicit)?;
+        let (pattern, second) = build_pattern(&io, implicit)?;
         let mut seeds = vec![Vec::new(); pattern.colours];
         let mut has_entry = vec![false; pattern.ncols];
         for &c in &pattern.cols {
@@ -92,7 +92,7 @@ impl<C, K> AutoDiff<C, K> {
             reads[pattern.colour[c]].push(nz);
         }
         let (n_in, n_out) = (io.input_len(), io.output_len());
-        let plan = HessianPlan::new(&pattern);
+        let plan = HessianPlan::new(&pattern, &second);
         let zero = HyperDual64::from(0.0);
         Ok(Self {
             plan,
@@ -190,35 +190,57 @@ impl<C, K> AutoDiff<C, K> {
     }
 }
 
-fn build_pattern(io: &Io, implicit: bool) -> Result<Pattern, String> {
+/// The partials' pattern and, per position, what is known of its second derivatives (with the
+/// column variable's key: input `j` is `j`, state `j` is `inputs + j`).
+fn build_pattern(io: &Io, implicit: bool) -> Result<(Pattern, SecondOrder), String> {
     let n_in = io.input_len();
+    let n_vars = io.inputs().len();
     let mut positions = Vec::new();
-    let mut add = |of: usize, wrt: PartialWrt, sparsity: &Sparsity| -> Result<(), String> {
+    let mut second = SecondOrder::new();
+    let mut add = |of: usize,
+                   wrt: PartialWrt,
+                   sparsity: &Sparsity,
+                   linearity: Linearity|
+     -> Result<(), String> {
         let out = io
             .outputs()
             .get(of)
             .ok_or_else(|| format!("partials declared of unknown output #{of}"))?;
-        let (var, col0) = match wrt {
-            PartialWrt::Input(j) => (io.inputs().get(j), 0),
-            PartialWrt::Output(j) => (io.outputs().get(j), n_in),
+        let (var, col0, key) = match wrt {
+            PartialWrt::Input(j) => (io.inputs().get(j), 0, j),
+            PartialWrt::Output(j) => (io.outputs().get(j), n_in, n_vars + j),
         };
         let var = var.ok_or("partials declared with respect to an unknown variable")?;
         let block = sparsity
             .positions(out.size(), var.size())
             .map_err(|e| format!("partials of `{}` wrt `{}`: {e}", out.name, var.name))?;
         for (r, c) in block {
-            positions.push((out.offset + r, col0 + var.offset + c));
+            let at = (out.offset + r, col0 + var.offset + c);
+            positions.push(at);
+            if linearity != Linearity::Nonlinear {
+                second.insert(at, (linearity, key));
+            }
         }
         Ok(())
     };
     if io.partials().is_empty() {
         for of in 0..io.outputs().len() {
             for j in 0..io.inputs().len() {
-                add(of, PartialWrt::Input(j), &Sparsity::Dense)?;
+                add(
+                    of,
+                    PartialWrt::Input(j),
+                    &Sparsity::Dense,
+                    Linearity::Nonlinear,
+                )?;
             }
             if implicit {
                 for j in 0..io.outputs().len() {
-                    add(of, PartialWrt::Output(j), &Sparsity::Dense)?;
+                    add(
+                        of,
+                        PartialWrt::Output(j),
+                        &Sparsity::Dense,
+                        Linearity::Nonlinear,
+                    )?;
                 }
             }
         }
@@ -227,11 +249,11 @@ fn build_pattern(io: &Io, implicit: bool) -> Result<Pattern, String> {
             if !implicit && matches!(p.wrt, PartialWrt::Output(_)) {
                 return Err("an explicit component cannot declare partials wrt its outputs".into());
             }
-            add(p.of, p.wrt, &p.sparsity)?;
+            add(p.of, p.wrt, &p.sparsity, p.linearity)?;
         }
     }
     let ncols = n_in + if implicit { io.output_len() } else { 0 };
-    Ok(Pattern::new(io.output_len(), ncols, positions))
+    Ok((Pattern::new(io.output_len(), ncols, positions), second))
 }
 
 impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {

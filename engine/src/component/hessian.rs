@@ -8,8 +8,13 @@
 //! weighted sum, keeps the recovery exact. A component with `C` colours costs `C(C+1)/2` passes,
 //! whatever its size: a time-vectorized component with two diagonal inputs costs three.
 
+use super::io::Linearity;
 use super::sparsity::Pattern;
 use std::collections::HashMap;
+
+/// Declared second-order structure by partial position (output row, column): the linearity and
+/// the column variable's key. Positions not listed are nonlinear.
+pub(crate) type SecondOrder = HashMap<(usize, usize), (Linearity, usize)>;
 
 /// Lower-triangle positions (row ≥ column) of second derivatives, in a discipline's column space
 /// (inputs, then states).
@@ -47,8 +52,19 @@ pub(crate) struct HessianPlan {
 }
 
 impl HessianPlan {
-    /// Plans the passes for `p` (columns coloured).
-    pub fn new(p: &Pattern) -> Self {
+    /// Plans the passes for `p` (columns coloured), leaving out the pairs that `second` declares
+    /// zero.
+    pub fn new(p: &Pattern, second: &SecondOrder) -> Self {
+        let vanishes = |r: usize, j: usize, k: usize| {
+            let a = second.get(&(r, j));
+            let b = second.get(&(r, k));
+            let constant =
+                |x: Option<&(Linearity, usize)>| matches!(x, Some((Linearity::Constant, _)));
+            if constant(a) || constant(b) {
+                return true;
+            }
+            matches!((a, b), (Some((Linearity::Linear, va)), Some((Linearity::Linear, vb))) if va == vb)
+        };
         let mut row_cols: Vec<Vec<usize>> = vec![Vec::new(); p.nrows];
         for (&r, &c) in p.rows.iter().zip(&p.cols) {
             row_cols[r].push(c);
@@ -59,6 +75,9 @@ impl HessianPlan {
         for (r, cols) in row_cols.iter().enumerate() {
             for (a, &j) in cols.iter().enumerate() {
                 for &k in &cols[..=a] {
+                    if vanishes(r, j, k) {
+                        continue;
+                    }
                     let (hi, lo) = if j >= k { (j, k) } else { (k, j) };
                     let entry = *index.entry((hi, lo)).or_insert_with(|| {
                         pattern.rows.push(hi);
@@ -101,7 +120,7 @@ mod tests {
                     .into_iter()
                     .map(|(r, c)| (r, c + n)),
             );
-            let plan = HessianPlan::new(&Pattern::new(n, 2 * n, pos));
+            let plan = HessianPlan::new(&Pattern::new(n, 2 * n, pos), &SecondOrder::new());
             assert_eq!(plan.passes.len(), 3, "n = {n}");
             assert_eq!(plan.pattern.nnz(), 3 * n);
         }

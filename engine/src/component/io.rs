@@ -184,6 +184,23 @@ pub struct PartialDecl {
     pub wrt: PartialWrt,
     /// Structure of the block.
     pub sparsity: Sparsity,
+    /// What is known of the block's second derivatives.
+    pub linearity: Linearity,
+}
+
+/// What a component knows of how an output depends on one variable, beyond its sparsity. It
+/// spares second-order passes and keeps false entries out of the Hessian of the Lagrangian,
+/// where one dense row's pairs would fill a whole block of the KKT matrix.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Linearity {
+    /// No structure known.
+    #[default]
+    Nonlinear,
+    /// The output is linear in this variable: no second derivatives between its elements
+    /// (mixed ones with other variables may remain, as in `duration · Σ wₖ Lₖ`).
+    Linear,
+    /// The partials are constants: no second derivatives involving this variable at all.
+    Constant,
 }
 
 /// The column side of a declared partial.
@@ -296,20 +313,53 @@ impl Io {
     /// Declares that output `of` depends on input `wrt` with the given structure. A component that
     /// declares no partials at all is taken as dense in every (output, input) pair.
     pub fn declare_partials(&mut self, of: Output, wrt: Input, sparsity: Sparsity) {
+        self.declare(
+            of,
+            PartialWrt::Input(wrt.index),
+            sparsity,
+            Linearity::Nonlinear,
+        );
+    }
+
+    /// As [`Io::declare_partials`], where `of` is linear in `wrt` (no second derivatives
+    /// between `wrt`'s elements).
+    pub fn declare_linear_partials(&mut self, of: Output, wrt: Input, sparsity: Sparsity) {
+        self.declare(
+            of,
+            PartialWrt::Input(wrt.index),
+            sparsity,
+            Linearity::Linear,
+        );
+    }
+
+    /// As [`Io::declare_partials`], where `∂of/∂wrt` is constant (no second derivatives
+    /// involving `wrt`).
+    pub fn declare_constant_partials(&mut self, of: Output, wrt: Input, sparsity: Sparsity) {
+        self.declare(
+            of,
+            PartialWrt::Input(wrt.index),
+            sparsity,
+            Linearity::Constant,
+        );
+    }
+
+    fn declare(&mut self, of: Output, wrt: PartialWrt, sparsity: Sparsity, linearity: Linearity) {
         self.partials.push(PartialDecl {
             of: of.index,
-            wrt: PartialWrt::Input(wrt.index),
+            wrt,
             sparsity,
+            linearity,
         });
     }
 
     /// Declares that residual `of` depends on state `wrt` (implicit components).
     pub fn declare_state_partials(&mut self, of: Output, wrt: Output, sparsity: Sparsity) {
-        self.partials.push(PartialDecl {
-            of: of.index,
-            wrt: PartialWrt::Output(wrt.index),
+        self.declare(
+            of,
+            PartialWrt::Output(wrt.index),
             sparsity,
-        });
+            Linearity::Nonlinear,
+        );
     }
 
     /// Records a setup problem found by the component itself (reported with its name).

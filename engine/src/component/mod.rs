@@ -19,7 +19,8 @@ pub use autodiff::AutoDiff;
 pub use hessian::HessianPattern;
 pub use inner_solve::{solve_scalar, RootBracket, ScalarResidual};
 pub use io::{
-    Direction, Input, Inputs, Io, Output, Outputs, PartialDecl, PartialWrt, VarSpec, Variable,
+    Direction, Input, Inputs, Io, Linearity, Output, Outputs, PartialDecl, PartialWrt, VarSpec,
+    Variable,
 };
 pub use sparsity::{colour_columns, Pattern, Sparsity};
 pub use traits::{ComputeError, Discipline, ExplicitComponent, ImplicitComponent, Kind};

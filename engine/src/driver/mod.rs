@@ -145,7 +145,10 @@ impl Problem {
         let mut report = match self.spec.driver.clone() {
             DriverSpec::Analysis => analysis::run(self),
             DriverSpec::Mdf { totals } => mdf::run(self, totals, options),
-            DriverSpec::Monolithic { initialize } => monolithic::run(self, initialize, options),
+            DriverSpec::Monolithic {
+                initialize,
+                explicit_outputs,
+            } => monolithic::run(self, initialize, explicit_outputs, options),
             DriverSpec::RecedingHorizon(rh) => receding::run(self, &rh, options),
         };
         report.wall_time_s = start.elapsed().as_secs_f64();

@@ -139,6 +139,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         spec.phase = Some(ph);
         spec.driver = DriverSpec::Monolithic {
             initialize: MonolithicStart::Analysis,
+            explicit_outputs: Default::default(),
         };
         let t0 = Instant::now();
         let mut outcome = None;

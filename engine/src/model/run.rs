@@ -35,6 +35,16 @@ impl ModelCore {
         self.solve_gathered(c)
     }
 
+    /// An explicit component's outputs `f(x)` at the current inputs, written into `out` (the
+    /// model's values are left as they are).
+    pub fn explicit_values(&mut self, c: usize, out: &mut [f64]) -> Result<(), EvalError> {
+        self.gather(c);
+        let slot = &mut self.slots[c];
+        slot.evaluations += 1;
+        let result = slot.discipline.solve(&slot.inputs, out);
+        result.map_err(|e| self.eval_error(c, e.message))
+    }
+
     /// Residuals of a component at the current values (explicit: `y − f(x)`).
     pub fn component_residuals(&mut self, c: usize, out: &mut [f64]) -> Result<(), EvalError> {
         self.gather(c);

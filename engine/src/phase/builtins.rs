@@ -40,6 +40,7 @@ impl ExplicitComponent for PhaseTime {
                 .units("s")
                 .describe("time at each node"),
         );
+        io.declare_constant_partials(t, d, Sparsity::Dense);
         self.h = Some((d, t));
     }
 
@@ -116,9 +117,10 @@ impl ExplicitComponent for Collocation {
                 &format!("{}_defect", s.state),
                 VarSpec::vector(nd, 0.0).describe("collocation defects"),
             );
-            io.declare_partials(def, x, coo_sparsity(&self.options.a));
-            io.declare_partials(def, f, coo_sparsity(&self.options.b));
-            io.declare_partials(def, d, Sparsity::Dense);
+            // A·X − duration·B·F: constant in X, bilinear in (duration, F)
+            io.declare_constant_partials(def, x, coo_sparsity(&self.options.a));
+            io.declare_linear_partials(def, f, coo_sparsity(&self.options.b));
+            io.declare_linear_partials(def, d, Sparsity::Dense);
             self.h.push((x, f, def));
         }
         self.duration = Some(d);
@@ -171,6 +173,9 @@ impl ExplicitComponent for Quadrature {
             &format!("{}_integral", self.options.integrand),
             VarSpec::scalar(0.0),
         );
+        // duration · Σ wₖ Lₖ: bilinear
+        io.declare_linear_partials(j, d, Sparsity::Dense);
+        io.declare_linear_partials(j, l, Sparsity::Dense);
         self.h = Some((d, l, j));
     }
 
@@ -224,7 +229,7 @@ impl ExplicitComponent for Hold {
         if let Some(bad) = o.segment_of_node.iter().find(|&&k| k >= o.segments) {
             io.error(format!("segment {bad} of {} does not exist", o.segments));
         }
-        io.declare_partials(
+        io.declare_constant_partials(
             y,
             u,
             Sparsity::Coo {
@@ -318,7 +323,7 @@ impl ExplicitComponent for PhaseObjectiveSum {
             VarSpec::vector(self.options.base_size.max(1), 0.0)
                 .maybe_units(self.options.base_units.as_deref()),
         );
-        let controls = self
+        let controls: Vec<Input> = self
             .options
             .penalties
             .iter()
@@ -328,6 +333,11 @@ impl ExplicitComponent for PhaseObjectiveSum {
             "phase_objective",
             VarSpec::scalar(0.0).describe("objective with control-rate penalties"),
         );
+        io.declare_constant_partials(j, base, Sparsity::Dense);
+        io.declare_partials(j, d, Sparsity::Dense);
+        for &c in &controls {
+            io.declare_partials(j, c, Sparsity::Dense);
+        }
         self.h = Some((d, base, controls, j));
     }
 

@@ -391,6 +391,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
     if spec.driver == DriverSpec::Analysis {
         spec.driver = DriverSpec::Monolithic {
             initialize: MonolithicStart::Defaults,
+            explicit_outputs: Default::default(),
         };
     }
     Ok(Some(PhaseLayout {

@@ -17,13 +17,16 @@ pub enum DriverSpec {
         #[serde(default)]
         totals: TotalsMode,
     },
-    /// One NLP that owns the design variables and every coupling and output variable, with the
-    /// components' residuals as equality constraints (all-at-once, SAND); exact sparse
-    /// derivatives, Hessians included.
+    /// One NLP that owns the design variables and the coupling variables of every coupled block
+    /// and implicit component, with their residuals as equality constraints (all-at-once, SAND);
+    /// exact sparse derivatives, Hessians included.
     Monolithic {
         /// Where the output variables start.
         #[serde(default)]
         initialize: MonolithicStart,
+        /// How the outputs of explicit components outside coupled blocks enter the NLP.
+        #[serde(default)]
+        explicit_outputs: ExplicitOutputs,
     },
     /// A long phase solved as a chain of shorter horizons, each warm-started from the last.
     RecedingHorizon(RecedingHorizonSpec),
@@ -57,6 +60,18 @@ pub enum MonolithicStart {
     Analysis,
     /// The components' declared defaults.
     Defaults,
+}
+
+/// How a monolithic NLP treats the outputs of explicit components outside coupled blocks.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ExplicitOutputs {
+    /// Each is its formula of the NLP variables, composed through the chain rule (first and
+    /// second order): the NLP is as small as the problem, as CasADi's expression graphs make it.
+    #[default]
+    Substitute,
+    /// Each read output is an NLP variable with `y − f(x) = 0` as an equality (plain SAND).
+    Variables,
 }
 
 impl DriverSpec {

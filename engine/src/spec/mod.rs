@@ -9,7 +9,9 @@ mod phase;
 mod values;
 
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
-pub use driver::{DriverSpec, MonolithicStart, OptimizerSpec, RecedingHorizonSpec, TotalsMode};
+pub use driver::{
+    DriverSpec, ExplicitOutputs, MonolithicStart, OptimizerSpec, RecedingHorizonSpec, TotalsMode,
+};
 pub use phase::{
     guess_values, ControlSpec, DurationSpec, Guess, ParameterSpec, PhaseObjective, PhaseSpec,
     StateSpec, TranscriptionSpec,
