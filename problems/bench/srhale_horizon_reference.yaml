@@ -11,23 +11,45 @@ phase:
   transcription: { type: radau, segments: 75, order: 3 }
   duration: 1125.0
   components:
-    - name: flight
+    # the same formulas as one model, split by discipline as the real SRHALE model is: each
+    # component's second derivatives then take passes over its own few inputs only
+    - name: atmosphere
       type: expr
       options:
         exprs:
           - "Hgp = 6356766*h/(6356766 + h)"
           - "Tatm = 216.65 + 0.001*max(Hgp - 20000, 0)"
           - "rho = 22632.06*exp(-0.034163195*(min(Hgp, 20000) - 11000)/216.65)*(216.65/Tatm)^34.163195/(287.0531*Tatm)"
+    - name: aero
+      type: expr
+      options:
+        exprs:
           - "CL = 0.729 + 5.44*alpha"
           - "lift = 0.5*rho*V^2*60*CL"
           - "drag = 0.5*rho*V^2*60*(0.0085 + CL^2/(pi*30*0.98))"
+    - name: kinematics
+      type: expr
+      options:
+        exprs:
           - "xdot = V*cos(psi)*cos(gamma)"
           - "ydot = V*sin(psi)*cos(gamma)"
           - "hdot = V*sin(gamma)"
+    - name: dynamics
+      type: expr
+      options:
+        exprs:
           - "Vdot = (thrust - drag)/425.8 - 9.81*sin(gamma)"
           - "gammadot = (lift*cos(phi) - 425.8*9.81*cos(gamma))/(425.8*V)"
           - "psidot = lift*sin(phi)/(425.8*V*cos(gamma))"
+    - name: panels
+      type: expr
+      options:
+        exprs:
           - "mu = cos(pi/3)*cos(alpha + gamma)*cos(phi) - sin(pi/3)*(sin(alpha + gamma)*cos(phi)*cos(psi - pi) + sin(phi)*sin(psi - pi))"
+    - name: energy
+      type: expr
+      options:
+        exprs:
           - "Edot = 60*0.25*1000*max(mu, 0) - P_shed - thrust*V/0.8 - 250"
           - "radius2 = x^2 + y^2"
           - "mean_energy = (E + 425.8*9.81*(h - 18288))/1.0e6/1125"
