@@ -86,6 +86,7 @@ fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
             (c, ExplicitOutputs::Variables),
         ]
     }) {
+        let label = if *rel == DIAMOND { "diamond" } else { rel };
         let mut p = if *rel == DIAMOND {
             common::from_text(DIAMOND).unwrap()
         } else {
@@ -131,7 +132,7 @@ fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
                 let ad = jd[i * n + j];
                 assert!(
                     (ad - fd).abs() <= 1e-6 * fd.abs().max(1.0) + 1e-9 * scale / h,
-                    "{rel} ({form:?}): J[{i}][{j}] AD {ad} FD {fd}"
+                    "{label} ({form:?}): J[{i}][{j}] AD {ad} FD {fd}"
                 );
             }
         }
@@ -166,12 +167,15 @@ fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
             xp[j] += h;
             xm[j] -= h;
             let (gp, gm) = (grad_l(&mut nlp, &xp), grad_l(&mut nlp, &xm));
+            // the difference quotient's own rounding: a few ulps of the gradient over h
+            let noise =
+                100.0 * f64::EPSILON * gp.iter().chain(&gm).fold(0.0f64, |m, v| m.max(v.abs())) / h;
             for i in 0..n {
                 let fd = (gp[i] - gm[i]) / (2.0 * h);
                 let ad = dense[i * n + j];
                 assert!(
-                    (ad - fd).abs() <= 1e-6 * fd.abs().max(1.0),
-                    "{rel} ({form:?}): H[{i}][{j}] AD {ad} FD {fd}"
+                    (ad - fd).abs() <= 1e-6 * fd.abs().max(1.0) + noise,
+                    "{label} ({form:?}): H[{i}][{j}] AD {ad} FD {fd}"
                 );
             }
         }

@@ -81,3 +81,39 @@ fn held_controls_are_warm_started_and_stitched_by_segment() {
     // the same end-effect bound as for node controls (see above)
     assert!(worst < 1e-3, "{worst}");
 }
+
+/// With an active control bound the multipliers carry information: starting each horizon from
+/// the last one's (shifted) as well as from its states and controls reaches the same chain in
+/// fewer interior-point iterations. The bound also checks Radau's first node: its control enters
+/// no defect, and it must not drift to its barrier optimum (it once reached 1e5).
+#[test]
+fn multipliers_warm_start_the_next_horizon() {
+    let bound = "phase.controls.u.lower=-0.6";
+    let mut runs = Vec::new();
+    for w in ["primal", "primal_dual"] {
+        let set = format!("driver.warm_start={w}");
+        let mut p = common::load("ocp/regulator.yaml", &[bound, &set]).unwrap();
+        let r = p.run(&Default::default());
+        assert_eq!(r.status, "converged", "{w}: {}", r.message);
+        assert!(r.metrics["max_defect"].as_f64().unwrap() < 1e-8);
+        let (_, rows) = p.timeseries().unwrap();
+        assert_eq!(
+            rows[0][2], rows[1][2],
+            "{w}: u at t = 0 takes the next node's value"
+        );
+        assert!(rows.iter().all(|row| row[2] >= -0.6 - 1e-8 && row[2] < 1.0));
+        runs.push((r.objective.unwrap().value, r.iterations));
+    }
+    let (primal, dual) = (runs[0], runs[1]);
+    assert!((primal.0 - dual.0).abs() < 1e-8, "{primal:?} {dual:?}");
+    assert!(
+        dual.1 < primal.1,
+        "iterations: primal {}, primal-dual {}",
+        primal.1,
+        dual.1
+    );
+    let all = common::run("ocp/regulator.yaml", &[bound, "driver={type: monolithic}"]);
+    assert_eq!(all.status, "converged");
+    // the same end-effect bound as the unconstrained chain above
+    assert!((all.objective.unwrap().value - dual.0).abs() < 1e-3);
+}

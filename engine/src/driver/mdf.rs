@@ -354,6 +354,7 @@ pub(super) fn base_report(
         outputs,
         metrics: json!({}),
         warnings: Vec::new(),
+        duals: None,
     }
 }
 

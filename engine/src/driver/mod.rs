@@ -14,7 +14,7 @@ mod targets;
 
 pub use mdf::MdfProblem;
 pub use monolithic::MonolithicProblem;
-pub use report::{ConstraintReport, Counts, ObjectiveReport, Report};
+pub use report::{ConstraintReport, Counts, NamedDuals, ObjectiveReport, Report};
 pub use targets::{ConstraintTarget, DesignTarget, ObjectiveTarget, Targets};
 
 use crate::error::SetupError;
@@ -40,6 +40,8 @@ pub struct Problem {
     pub original: ProblemSpec,
     /// The component types it was built with.
     pub registry: Registry,
+    /// Multipliers to start the optimizer from (a warm start), matched by name.
+    pub initial_duals: Option<NamedDuals>,
 }
 
 /// Options of a run.
@@ -117,6 +119,7 @@ impl Problem {
             phase,
             original,
             registry: registry.clone(),
+            initial_duals: None,
         })
     }
 

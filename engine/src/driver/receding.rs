@@ -13,7 +13,8 @@
 use super::report::Report;
 use super::{Problem, RunOptions};
 use crate::spec::{
-    DriverSpec, DurationSpec, MonolithicStart, RecedingHorizonSpec, TranscriptionSpec,
+    DriverSpec, DurationSpec, HorizonWarmStart, MonolithicStart, RecedingHorizonSpec,
+    TranscriptionSpec,
 };
 use serde_json::json;
 use std::time::Instant;
@@ -89,8 +90,12 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         .map(|n| (n.clone(), per, true))
         .collect();
     for (n, c) in &phase.controls {
+        let radau = matches!(phase.transcription, TranscriptionSpec::Radau { .. });
         names.push(if c.hold {
             (format!("{n}_segments"), 1, false)
+        } else if radau {
+            // Radau's first node takes the next node's control (see the phase expansion)
+            (format!("{n}_values"), per, false)
         } else {
             (n.clone(), per, true)
         });
@@ -105,6 +110,8 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         .map(|s| s.initial.unwrap_or(f64::NAN))
         .collect();
     let mut previous: Option<Vec<Vec<f64>>> = None;
+    // the last horizon's multipliers and its step count
+    let mut previous_duals: Option<(super::NamedDuals, usize)> = None;
     let mut records = Vec::new();
     let mut start = 0;
     let mut failure = None;
@@ -150,6 +157,13 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             if attempt >= 2 {
                 s.optimizer = s.optimizer.loosened(100.0);
             }
+            let warm_duals = match (&previous_duals, attempt) {
+                (Some((d, prev_steps)), 0) if rh.warm_start == HorizonWarmStart::PrimalDual => {
+                    s.optimizer = s.optimizer.warm_started();
+                    Some(shift_duals(d, *prev_steps, rh.shift))
+                }
+                _ => None,
+            };
             let mut sub = match Problem::from_spec(s, problem.source.clone(), &problem.registry) {
                 Ok(p) => p,
                 Err(e) => {
@@ -161,6 +175,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                 if let Some(prev) = &previous {
                     warm_start(&mut sub, &names, prev, rh.shift);
                 }
+                sub.initial_duals = warm_duals;
             }
             let report = sub.run(&RunOptions::default());
             if report.status == "converged" {
@@ -211,6 +226,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                     wall_time_s: wall,
                 });
                 previous = Some(values);
+                previous_duals = report.duals.clone().map(|d| (d, steps));
             }
             Some(Err(message)) => {
                 failure = Some((index, message));
@@ -264,6 +280,39 @@ fn warm_start(
             }
             d.initial = Some(guess);
         }
+    }
+}
+
+/// The previous horizon's multipliers shifted by `shift` steps, the tail repeating the last
+/// step's values. Every array holds a whole number of values per step (defects and held
+/// controls), possibly with one end node (states, path constraints).
+fn shift_duals(previous: &super::NamedDuals, steps: usize, shift: usize) -> super::NamedDuals {
+    let shifted = |v: &[f64]| -> Vec<f64> {
+        let per = v.len() / steps.max(1);
+        let offset = (shift * per).min(v.len());
+        let tail = v.len() - per.min(v.len());
+        (0..v.len())
+            .map(|j| {
+                let k = offset + j;
+                if k < v.len() {
+                    v[k]
+                } else {
+                    v[tail + (k - v.len()) % per.max(1)]
+                }
+            })
+            .collect()
+    };
+    super::NamedDuals {
+        bounds: previous
+            .bounds
+            .iter()
+            .map(|(n, (l, u))| (n.clone(), (shifted(l), shifted(u))))
+            .collect(),
+        constraints: previous
+            .constraints
+            .iter()
+            .map(|(n, l)| (n.clone(), shifted(l)))
+            .collect(),
     }
 }
 
@@ -321,4 +370,25 @@ fn finish(
         "failed_horizon": failure.as_ref().map(|f| f.0),
     });
     report
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn multipliers_shift_by_whole_steps_and_repeat_the_last_step() {
+        let mut d = super::super::NamedDuals::default();
+        // 3 steps of 2 values with an end node, and 3 steps of 2 values without
+        d.bounds
+            .insert("x".into(), (vec![0., 1., 2., 3., 4., 5., 6.], vec![0.0; 7]));
+        d.constraints
+            .insert("x_defect".into(), vec![10., 11., 12., 13., 14., 15.]);
+        let s = shift_duals(&d, 3, 1);
+        assert_eq!(s.bounds["x"].0, vec![2., 3., 4., 5., 6., 5., 6.]);
+        assert_eq!(
+            s.constraints["x_defect"],
+            vec![12., 13., 14., 15., 14., 15.]
+        );
+    }
 }

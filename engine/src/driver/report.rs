@@ -69,4 +69,18 @@ pub struct Report {
     pub metrics: serde_json::Value,
     /// Setup warnings.
     pub warnings: Vec<String>,
+    /// The final multipliers by name, when the optimizer keeps them (not written to the file:
+    /// a receding horizon warm-starts the next NLP from them).
+    #[serde(skip)]
+    pub duals: Option<NamedDuals>,
+}
+
+/// Multipliers of a solve by design-variable and constraint name, so that a related problem
+/// (the next receding horizon) can start from them after its own re-indexing.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct NamedDuals {
+    /// Lower- and upper-bound multipliers of each design variable's elements.
+    pub bounds: IndexMap<String, (Vec<f64>, Vec<f64>)>,
+    /// Multipliers of each constraint's elements.
+    pub constraints: IndexMap<String, Vec<f64>>,
 }

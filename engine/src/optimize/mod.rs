@@ -101,6 +101,9 @@ pub struct OptimizationResult {
     pub point: Point,
     /// Lagrange multipliers of the constraints at the final point (sign: ∇f + Jᵀλ = 0 on active).
     pub multipliers: Vec<f64>,
+    /// Multipliers of the variables' lower and upper bounds, from optimizers that keep them
+    /// (`ipm`), for warm-starting a related solve.
+    pub bound_multipliers: Option<(Vec<f64>, Vec<f64>)>,
     /// Major iterations taken.
     pub iterations: usize,
     /// Every iteration, starting point first.
@@ -146,6 +149,10 @@ pub trait Optimizer {
     fn best_point(&self) -> Point;
     /// The current multiplier estimates of the constraints.
     fn multipliers(&self) -> Vec<f64>;
+    /// Lower- and upper-bound multipliers at the final point, if the method has them.
+    fn bound_multipliers(&self) -> Option<(Vec<f64>, Vec<f64>)> {
+        None
+    }
     /// (function evaluations, gradient evaluations) so far.
     fn evaluation_counts(&self) -> (usize, usize);
 }

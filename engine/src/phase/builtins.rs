@@ -202,6 +202,8 @@ pub struct HoldOptions {
     pub segments: usize,
     /// The segment whose value applies at each node.
     pub segment_of_node: Vec<usize>,
+    /// Name of the per-segment input (default `<control>_segments`).
+    pub input: Option<String>,
 }
 
 /// A control held constant over each segment: node values from segment values.
@@ -214,8 +216,12 @@ pub struct Hold {
 impl ExplicitComponent for Hold {
     fn setup(&mut self, io: &mut Io) {
         let o = &self.options;
+        let input = o
+            .input
+            .clone()
+            .unwrap_or_else(|| format!("{}_segments", o.control));
         let u = io.add_input(
-            &format!("{}_segments", o.control),
+            &input,
             VarSpec::vector(o.segments, 0.0)
                 .units("*")
                 .describe("one value per segment"),

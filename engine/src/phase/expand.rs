@@ -254,6 +254,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
     for (name, c) in &phase.controls {
         let path = format!("phase.controls.{name}");
         // a held control is one value per segment, spread to the nodes by `phase.hold`
+        let radau = matches!(phase.transcription, TranscriptionSpec::Radau { .. });
         let (dv, size, at) = if c.hold {
             let segment_of_node: Vec<usize> = (0..n)
                 .map(|j| if j == 0 { 0 } else { (j - 1) / per })
@@ -262,9 +263,21 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
                 &format!("phase_hold_{name}"),
                 "phase.hold",
                 json!({ "control": name, "units": c.units, "segments": segments,
-                        "segment_of_node": segment_of_node }),
+                        "segment_of_node": segment_of_node, "input": format!("{name}_segments") }),
             ));
             (format!("{name}_segments"), segments, midpoints.as_slice())
+        } else if radau {
+            // Radau collocates every node but the phase's first, so a control there would
+            // enter nothing but path constraints and drift free (to its one bound's barrier
+            // optimum, far away): it takes the next node's value instead
+            let value_of_node: Vec<usize> = (0..n).map(|j| j.saturating_sub(1)).collect();
+            spec.components.push(builtin(
+                &format!("phase_hold_{name}"),
+                "phase.hold",
+                json!({ "control": name, "units": c.units, "segments": n - 1,
+                        "segment_of_node": value_of_node, "input": format!("{name}_values") }),
+            ));
+            (format!("{name}_values"), n - 1, &g.tau[1..])
         } else {
             (name.clone(), n, g.tau.as_slice())
         };

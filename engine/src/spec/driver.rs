@@ -45,6 +45,20 @@ pub struct RecedingHorizonSpec {
     /// Attempts per horizon before the run stops (warm start, cold start, looser tolerance).
     #[serde(default = "default_attempts")]
     pub attempts: usize,
+    /// What each horizon takes from the last one.
+    #[serde(default)]
+    pub warm_start: HorizonWarmStart,
+}
+
+/// What a receding horizon's NLP starts from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum HorizonWarmStart {
+    /// The previous horizon's states and controls, shifted.
+    Primal,
+    /// Those and its multipliers, shifted, with the interior point started close to them.
+    #[default]
+    PrimalDual,
 }
 
 fn default_attempts() -> usize {
@@ -135,6 +149,29 @@ impl OptimizerSpec {
             OptimizerSpec::Ipm(s) => {
                 s.tolerance *= factor;
                 s.constraint_tolerance *= factor;
+            }
+        }
+        o
+    }
+
+    /// The same settings, set to start from given multipliers as well as a given point (IPOPT's
+    /// warm-start options: the point is pushed only 1e-9 inside its bounds and the barrier starts
+    /// small, unless the YAML sets them). `sqp` has no such start and is returned unchanged.
+    pub fn warm_started(&self) -> Self {
+        let mut o = self.clone();
+        if let OptimizerSpec::Ipm(s) = &mut o {
+            s.warm_start = true;
+            for (key, value) in [
+                ("warm_start_bound_push", 1e-9),
+                ("warm_start_bound_frac", 1e-9),
+                ("warm_start_slack_bound_push", 1e-9),
+                ("warm_start_slack_bound_frac", 1e-9),
+                ("warm_start_mult_bound_push", 1e-9),
+                ("mu_init", 1e-2),
+            ] {
+                s.options
+                    .entry(key.to_string())
+                    .or_insert_with(|| serde_json::json!(value));
             }
         }
         o

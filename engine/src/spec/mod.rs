@@ -10,7 +10,8 @@ mod values;
 
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
 pub use driver::{
-    DriverSpec, ExplicitOutputs, MonolithicStart, OptimizerSpec, RecedingHorizonSpec, TotalsMode,
+    DriverSpec, ExplicitOutputs, HorizonWarmStart, MonolithicStart, OptimizerSpec,
+    RecedingHorizonSpec, TotalsMode,
 };
 pub use phase::{
     guess_values, ControlSpec, DurationSpec, Guess, ParameterSpec, PhaseObjective, PhaseSpec,

@@ -137,7 +137,8 @@ pub struct ControlSpec {
     /// Scaling reference.
     #[serde(default, rename = "ref")]
     pub reference: Option<f64>,
-    /// Weight `w` of a penalty `w ∫ u̇² dt` on the control's rate, added to the objective.
+    /// Weight `w` of a penalty `w ∫ u̇² dt` on the control's rate, added to the objective, with
+    /// `u` in the control's `units`.
     #[serde(default)]
     pub rate_penalty: Option<f64>,
 }

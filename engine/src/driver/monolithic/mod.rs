@@ -277,6 +277,59 @@ impl<'a> MonolithicProblem<'a> {
         self.x0 = x;
     }
 
+    /// The solve's multipliers by name: each design variable's bound multipliers and each
+    /// constraint's (consistency rows are left out: they have no name a related problem shares).
+    pub fn named_duals(&self, lambda: &[f64], z: &(Vec<f64>, Vec<f64>)) -> super::NamedDuals {
+        let mut named = super::NamedDuals::default();
+        let mut k = 0;
+        for d in &self.targets.design {
+            let r = k..k + d.var.size;
+            if let (Some(l), Some(u)) = (z.0.get(r.clone()), z.1.get(r)) {
+                named
+                    .bounds
+                    .insert(d.name.clone(), (l.to_vec(), u.to_vec()));
+            }
+            k += d.var.size;
+        }
+        let mut k = self.kept.len();
+        for c in &self.targets.constraints {
+            if let Some(l) = lambda.get(k..k + c.var.size) {
+                named.constraints.insert(c.name.clone(), l.to_vec());
+            }
+            k += c.var.size;
+        }
+        named
+    }
+
+    /// Starts the optimizer from multipliers given by name (missing ones are zero).
+    pub fn set_named_duals(&mut self, named: &super::NamedDuals) {
+        let (n, m) = (self.num_variables(), self.num_constraints());
+        let mut duals = Duals {
+            lambda: vec![0.0; m],
+            z_lower: vec![0.0; n],
+            z_upper: vec![0.0; n],
+        };
+        let mut k = 0;
+        for d in &self.targets.design {
+            if let Some((l, u)) = named.bounds.get(&d.name) {
+                let e = d.var.size.min(l.len()).min(u.len());
+                duals.z_lower[k..k + e].copy_from_slice(&l[..e]);
+                duals.z_upper[k..k + e].copy_from_slice(&u[..e]);
+            }
+            k += d.var.size;
+        }
+        let mut k = self.kept.len();
+        for c in &self.targets.constraints {
+            if let Some(l) = named.constraints.get(&c.name) {
+                for (dst, &v) in duals.lambda[k..k + c.var.size].iter_mut().zip(l) {
+                    *dst = v;
+                }
+            }
+            k += c.var.size;
+        }
+        self.duals = Some(duals);
+    }
+
     /// Outputs substituted by their formulas (not NLP variables).
     pub fn num_substituted(&self) -> usize {
         let n_out = self.model.core.values.len() - self.first_output();
@@ -606,6 +659,9 @@ pub fn run(
         Ok(n) => n,
         Err(e) => return super::mdf::base_report(problem, name, "failed", e),
     };
+    if let Some(named) = problem.initial_duals.take() {
+        nlp.set_named_duals(&named);
+    }
     let exact = nlp.hessian_structure().is_some();
     let (n, m) = (nlp.num_variables(), nlp.num_constraints());
     let result = super::solve::optimize(&spec, &mut nlp, options);
@@ -619,6 +675,10 @@ pub fn run(
         nlp.num_substituted(),
     );
     let (jac_time, hess_time) = (nlp.jacobian_time, nlp.hessian_time);
+    let duals = result
+        .bound_multipliers
+        .as_ref()
+        .map(|z| nlp.named_duals(&result.multipliers, z));
     drop(nlp);
     let mut report = super::mdf::base_report(
         problem,
@@ -626,6 +686,7 @@ pub fn run(
         result.status.as_str(),
         result.message.clone(),
     );
+    report.duals = duals;
     report.iterations = result.iterations;
     report.counts.model_evaluations = evals;
     report.counts.linearizations = jacs;

@@ -260,6 +260,12 @@ impl Optimizer for Ipm {
         self.multipliers.clone()
     }
 
+    fn bound_multipliers(&self) -> Option<(Vec<f64>, Vec<f64>)> {
+        self.duals
+            .as_ref()
+            .map(|d| (d.z_lower.clone(), d.z_upper.clone()))
+    }
+
     fn evaluation_counts(&self) -> (usize, usize) {
         self.counts
     }
