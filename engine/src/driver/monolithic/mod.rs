@@ -101,6 +101,8 @@ pub struct MonolithicProblem<'a> {
     hess_buffers: Vec<Vec<f64>>,
     /// Residual of each kept output at the current point.
     residual_values: Vec<f64>,
+    /// Residual index of each kept output's global.
+    residual_of: HashMap<usize, usize>,
     /// Point of the current model values, and of the current partials.
     values_at: Option<Vec<f64>>,
     partials_at: Option<Vec<f64>>,
@@ -242,6 +244,7 @@ impl<'a> MonolithicProblem<'a> {
             })
             .collect();
         let residual_values = vec![0.0; kept.len()];
+        let residual_of = kept.iter().enumerate().map(|(i, k)| (k.global, i)).collect();
         Ok(Self {
             model,
             targets,
@@ -254,6 +257,7 @@ impl<'a> MonolithicProblem<'a> {
             hess,
             hess_buffers,
             residual_values,
+            residual_of,
             values_at: None,
             partials_at: None,
             x0,
@@ -369,10 +373,6 @@ impl<'a> MonolithicProblem<'a> {
         for (&g, &v) in self.globals.iter().zip(x) {
             core.values[g] = v;
         }
-        let mut residual_of = HashMap::new();
-        for (i, k) in self.kept.iter().enumerate() {
-            residual_of.insert(k.global, i);
-        }
         let mut buf = Vec::new();
         for &c in self.chain.order() {
             let range = core.output_range(c);
@@ -387,7 +387,7 @@ impl<'a> MonolithicProblem<'a> {
                 let g = range.start + r;
                 if matches!(self.chain.dep(g), Dep::Formula(_)) {
                     core.values[g] = value;
-                } else if let Some(&i) = residual_of.get(&g) {
+                } else if let Some(&i) = self.residual_of.get(&g) {
                     self.residual_values[i] = if explicit {
                         core.values[g] - value
                     } else {

@@ -76,6 +76,12 @@ impl Ipm {
         if !exact {
             o.set_string_value("hessian_approximation", "limited-memory", true, false)
                 .map_err(|e| fail("hessian_approximation", &e))?;
+        } else {
+            // IPOPT refines the unreduced Newton system and never the backend's condensed one;
+            // pounce's outer refinement does the same, so FERAL's inner loop only repeats it
+            // (a fifth of the SRHALE horizon's time). `options: {feral_refine: "yes"}` restores it.
+            o.set_string_value("feral_refine", "no", true, false)
+                .map_err(|e| fail("feral_refine", &e))?;
         }
         if s.warm_start {
             o.set_string_value("warm_start_init_point", "yes", true, false)
