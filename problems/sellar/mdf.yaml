@@ -36,6 +36,12 @@ objective: obj
 constraints:
   con1: { upper: 0.0 }
   con2: { upper: 0.0 }
+# the decomposition `--set driver.type=gauss_seidel` uses: the local variable x, then the shared
+# variables z, each optimized with the other held. The order matters: z first makes con1 active
+# at x = 1, after which no step in x alone stays feasible, and the sweeps stop at f = 4.19.
+subproblems:
+  - { name: local, design_variables: [x] }
+  - { name: shared, design_variables: [z] }
 driver:
   type: mdf
 optimizer:

@@ -5,6 +5,7 @@
 //! not converge or whose evaluations break still reports its status and best point.
 
 mod analysis;
+mod gauss_seidel;
 mod mdf;
 mod monolithic;
 mod receding;
@@ -12,6 +13,7 @@ mod report;
 mod solve;
 mod targets;
 
+pub use gauss_seidel::Subproblem;
 pub use mdf::MdfProblem;
 pub use monolithic::MonolithicProblem;
 pub use report::{ConstraintReport, Counts, NamedDuals, ObjectiveReport, Report};
@@ -42,6 +44,8 @@ pub struct Problem {
     pub registry: Registry,
     /// Multipliers to start the optimizer from (a warm start), matched by name.
     pub initial_duals: Option<NamedDuals>,
+    /// The file's sub-problems, resolved (for `gauss_seidel`).
+    pub subproblems: Vec<Subproblem>,
 }
 
 /// Options of a run.
@@ -102,6 +106,7 @@ impl Problem {
             }
         }
         let targets = Targets::resolve(&spec, &model, &source)?;
+        let subproblems = gauss_seidel::resolve_subproblems(&spec, &model, &source)?;
         let mut model = model;
         // the model starts at the design variables' initial values, so an analysis or a partials
         // check runs where the optimizers will start
@@ -120,6 +125,7 @@ impl Problem {
             original,
             registry: registry.clone(),
             initial_duals: None,
+            subproblems,
         })
     }
 
@@ -153,6 +159,7 @@ impl Problem {
                 explicit_outputs,
             } => monolithic::run(self, initialize, explicit_outputs, options),
             DriverSpec::RecedingHorizon(rh) => receding::run(self, &rh, options),
+            DriverSpec::GaussSeidel(gs) => gauss_seidel::run(self, &gs, options),
         };
         report.wall_time_s = start.elapsed().as_secs_f64();
         report.warnings = self.model.warnings.clone();

@@ -75,6 +75,18 @@ fn bad(location: Location, message: String) -> SetupError {
 impl Targets {
     /// Resolves the spec's targets against the model.
     pub fn resolve(spec: &ProblemSpec, model: &Model, map: &SourceMap) -> Result<Self, SetupError> {
+        Self::resolve_at(spec, model, map, "objective", "constraints")
+    }
+
+    /// As [`Targets::resolve`], with the objective and the constraints written at the given
+    /// YAML paths (a sub-problem's own, for error locations).
+    pub fn resolve_at(
+        spec: &ProblemSpec,
+        model: &Model,
+        map: &SourceMap,
+        objective_path: &str,
+        constraints_path: &str,
+    ) -> Result<Self, SetupError> {
         let core = &model.core;
         let lookup =
             |name: &str, path: &str| core.resolve(name).map_err(|m| bad(map.locate_key(path), m));
@@ -147,10 +159,10 @@ impl Targets {
         }
         if let Some(o) = &spec.objective {
             let o = o.options();
-            let var = lookup(&o.name, "objective")?;
+            let var = lookup(&o.name, objective_path)?;
             if var.size != 1 {
                 return Err(bad(
-                    map.locate("objective"),
+                    map.locate(objective_path),
                     format!("the objective `{}` has {} elements; it must be a scalar (use `name[i]` for one element)", o.name, var.size),
                 ));
             }
@@ -167,7 +179,7 @@ impl Targets {
             });
         }
         for (name, c) in &spec.constraints {
-            let here = format!("constraints.{name}");
+            let here = format!("{constraints_path}.{name}");
             let var = lookup(name, &here)?;
             let n = var.size;
             let units = core.sources[var.source].units.as_deref();

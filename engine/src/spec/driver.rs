@@ -30,6 +30,55 @@ pub enum DriverSpec {
     },
     /// A long phase solved as a chain of shorter horizons, each warm-started from the last.
     RecedingHorizon(RecedingHorizonSpec),
+    /// The file's `subproblems` optimized in turn, each over its own design variables with the
+    /// others held, repeated to a fixed point (block Gauss–Seidel, the seed paper's scheme).
+    GaussSeidel(GaussSeidelDriverSpec),
+}
+
+/// Settings of the `gauss_seidel` driver.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct GaussSeidelDriverSpec {
+    /// Sweeps over the sub-problems at most.
+    #[serde(default = "default_sweeps")]
+    pub max_iterations: usize,
+    /// Converged when a sweep changes every design variable and coupling quantity by less than
+    /// this, relative to `max(1, |value|)`.
+    #[serde(default = "default_sweep_tolerance")]
+    pub tolerance: f64,
+    /// Each sub-problem's step is taken times this (1: plain Gauss–Seidel; below 1: damped).
+    #[serde(default = "default_relaxation")]
+    pub relaxation: f64,
+    /// Model quantities whose change also decides convergence (e.g. coupling variables).
+    #[serde(default)]
+    pub coupling: Vec<String>,
+    /// Model quantities recorded after every sweep.
+    #[serde(default)]
+    pub metrics: Vec<String>,
+}
+
+impl Default for GaussSeidelDriverSpec {
+    fn default() -> Self {
+        Self {
+            max_iterations: default_sweeps(),
+            tolerance: default_sweep_tolerance(),
+            relaxation: default_relaxation(),
+            coupling: Vec::new(),
+            metrics: Vec::new(),
+        }
+    }
+}
+
+fn default_sweeps() -> usize {
+    50
+}
+
+fn default_sweep_tolerance() -> f64 {
+    1e-6
+}
+
+fn default_relaxation() -> f64 {
+    1.0
 }
 
 /// Settings of the receding-horizon driver; steps are the phase's segments.
@@ -96,6 +145,7 @@ impl DriverSpec {
             DriverSpec::Mdf { .. } => "mdf",
             DriverSpec::Monolithic { .. } => "monolithic",
             DriverSpec::RecedingHorizon(_) => "receding_horizon",
+            DriverSpec::GaussSeidel(_) => "gauss_seidel",
         }
     }
 }

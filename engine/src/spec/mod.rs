@@ -4,14 +4,16 @@
 //! Maps keep the YAML's order ([`IndexMap`]), so tables and reports list things as written.
 
 mod coupling;
+mod decomposition;
 mod driver;
 mod phase;
 mod values;
 
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
+pub use decomposition::SubproblemSpec;
 pub use driver::{
-    DriverSpec, ExplicitOutputs, HorizonWarmStart, MonolithicStart, OptimizerSpec,
-    RecedingHorizonSpec, TotalsMode,
+    DriverSpec, ExplicitOutputs, GaussSeidelDriverSpec, HorizonWarmStart, MonolithicStart,
+    OptimizerSpec, RecedingHorizonSpec, TotalsMode,
 };
 pub use phase::{
     guess_values, ControlSpec, DurationSpec, Guess, ParameterSpec, PhaseObjective, PhaseSpec,
@@ -65,6 +67,9 @@ pub struct ProblemSpec {
     /// A trajectory phase; it adds its components, design variables, defects and objective.
     #[serde(default)]
     pub phase: Option<PhaseSpec>,
+    /// Sub-problems, for the `gauss_seidel` driver (ignored by the others).
+    #[serde(default)]
+    pub subproblems: Vec<SubproblemSpec>,
     /// Facts about the problem for tests and reports (published optimum, source).
     #[serde(default)]
     pub metadata: Metadata,

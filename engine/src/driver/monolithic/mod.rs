@@ -244,7 +244,11 @@ impl<'a> MonolithicProblem<'a> {
             })
             .collect();
         let residual_values = vec![0.0; kept.len()];
-        let residual_of = kept.iter().enumerate().map(|(i, k)| (k.global, i)).collect();
+        let residual_of = kept
+            .iter()
+            .enumerate()
+            .map(|(i, k)| (k.global, i))
+            .collect();
         Ok(Self {
             model,
             targets,
