@@ -8,7 +8,12 @@ const F_OPT: f64 = 3.183393951640614;
 
 #[test]
 fn sellar_reaches_the_same_optimum_under_every_driver() {
-    for (driver, tol) in [("mdf", 1e-6), ("monolithic", 1e-6), ("gauss_seidel", 1e-4)] {
+    for (driver, tol) in [
+        ("mdf", 1e-6),
+        ("monolithic", 1e-6),
+        ("gauss_seidel", 1e-4),
+        ("atc", 1e-4),
+    ] {
         let set = format!("driver.type={driver}");
         let r = common::run("sellar/mdf.yaml", &[&set]);
         assert_eq!(r.status, "converged", "{driver}: {}", r.message);
@@ -119,4 +124,84 @@ fn gauss_seidel_without_subproblems_says_what_is_missing() {
     );
     assert_eq!(r.status, "failed");
     assert!(r.message.contains("needs `subproblems`"), "{}", r.message);
+}
+
+/// The all-in-one optimum of ../shared/peers/openmdao/kim_atc_reference.py (SLSQP from z = 1).
+const KIM_OPT: f64 = 17.588711908512;
+
+#[test]
+fn kim2003_under_atc_mdf_and_monolithic() {
+    let r = common::run("atc/kim2003.yaml", &[]);
+    assert_eq!(r.status, "converged", "{}", r.message);
+    let f = r.objective.unwrap().value;
+    assert!((f - KIM_OPT).abs() < 5e-3 * KIM_OPT, "atc: f = {f}");
+    assert!(r.metrics["consistency"].as_f64().unwrap() < 1e-3);
+    let history = r.metrics["iterations"].as_array().unwrap();
+    assert_eq!(history.len(), r.iterations);
+    // three elements, each solved once per outer iteration
+    assert_eq!(r.metrics["element_solves"], 3 * r.iterations);
+    assert!(history[0]["consistency"].as_f64().unwrap() > 0.1);
+
+    for set in [
+        &["driver.type=mdf"][..],
+        &["driver.type=monolithic"],
+        &["driver={type: monolithic, explicit_outputs: variables}"],
+        &["driver.type=monolithic", "optimizer.type=ipm"],
+    ] {
+        let r = common::run("atc/kim2003.yaml", set);
+        assert_eq!(r.status, "converged", "{set:?}: {}", r.message);
+        let f = r.objective.unwrap().value;
+        assert!((f - KIM_OPT).abs() < 1e-6 * KIM_OPT, "{set:?}: f = {f}");
+    }
+    // all 14 variables and the 4 equalities when the solved outputs are variables
+    let r = common::run(
+        "atc/kim2003.yaml",
+        &["driver={type: monolithic, explicit_outputs: variables}"],
+    );
+    assert_eq!(r.metrics["variables"], 14);
+    assert_eq!(r.metrics["consistency_constraints"], 4);
+}
+
+fn kim_err(set: &[&str]) -> String {
+    common::load("atc/kim2003.yaml", set)
+        .unwrap_err()
+        .to_string()
+}
+
+#[test]
+fn bad_hierarchies_name_the_yaml_location() {
+    let e = kim_err(&["atc.elements[0].parent=subsystem2"]);
+    assert!(e.contains("exactly one top element"), "{e}");
+
+    let e = kim_err(&[
+        "atc.elements[1].parent=subsystem2",
+        "atc.elements[2].parent=subsystem1",
+    ]);
+    assert!(
+        e.contains("cycle") && e.contains("atc.elements[1].parent"),
+        "{e}"
+    );
+
+    let e = kim_err(&["atc.elements[1].parent=sytem"]);
+    assert!(e.contains("did you mean") && e.contains("`system`"), "{e}");
+
+    // a link the child's components neither compute nor read
+    let e = kim_err(&["atc.elements[1].links=[z3, z12]"]);
+    assert!(
+        e.contains("link `z12`") && e.contains("atc.elements[1].links[1]"),
+        "{e}"
+    );
+
+    let e = kim_err(&["atc.elements[2].components=[subsystem3]"]);
+    assert!(
+        e.contains("did you mean") && e.contains("`subsystem2`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn atc_without_a_hierarchy_says_what_is_missing() {
+    let r = common::run("hs/hs071.yaml", &["driver.type=atc"]);
+    assert_eq!(r.status, "failed");
+    assert!(r.message.contains("needs `atc.elements`"), "{}", r.message);
 }

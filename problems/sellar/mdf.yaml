@@ -42,6 +42,18 @@ constraints:
 subproblems:
   - { name: local, design_variables: [x] }
   - { name: shared, design_variables: [z] }
+# the hierarchy `--set driver.type=atc` uses: the two disciplines under a system element that
+# owns z and x and the objective. Each discipline copies the shared variables and the coupling
+# variable it reads, and answers with the one it computes.
+atc:
+  elements:
+    - name: system
+      components: [obj_cmp, con_cmp1, con_cmp2]
+      design_variables: [z, x]
+      objective: obj
+      constraints: { con1: { upper: 0.0 }, con2: { upper: 0.0 } }
+    - { name: discipline1, parent: system, components: [d1], links: [z, x, y2, y1] }
+    - { name: discipline2, parent: system, components: [d2], links: [z, y1, y2] }
 driver:
   type: mdf
 optimizer:

@@ -5,6 +5,7 @@
 //! not converge or whose evaluations break still reports its status and best point.
 
 mod analysis;
+mod atc;
 mod gauss_seidel;
 mod mdf;
 mod monolithic;
@@ -13,6 +14,7 @@ mod report;
 mod solve;
 mod targets;
 
+pub use atc::AtcPlan;
 pub use gauss_seidel::Subproblem;
 pub use mdf::MdfProblem;
 pub use monolithic::MonolithicProblem;
@@ -46,6 +48,8 @@ pub struct Problem {
     pub initial_duals: Option<NamedDuals>,
     /// The file's sub-problems, resolved (for `gauss_seidel`).
     pub subproblems: Vec<Subproblem>,
+    /// The file's ATC hierarchy with each element's analysis built (for `atc`).
+    pub atc: Option<AtcPlan>,
 }
 
 /// Options of a run.
@@ -107,6 +111,10 @@ impl Problem {
         }
         let targets = Targets::resolve(&spec, &model, &source)?;
         let subproblems = gauss_seidel::resolve_subproblems(&spec, &model, &source)?;
+        let atc = match &spec.atc {
+            Some(_) => Some(AtcPlan::resolve(&spec, registry, &source)?),
+            None => None,
+        };
         let mut model = model;
         // the model starts at the design variables' initial values, so an analysis or a partials
         // check runs where the optimizers will start
@@ -126,6 +134,7 @@ impl Problem {
             registry: registry.clone(),
             initial_duals: None,
             subproblems,
+            atc,
         })
     }
 
@@ -160,6 +169,7 @@ impl Problem {
             } => monolithic::run(self, initialize, explicit_outputs, options),
             DriverSpec::RecedingHorizon(rh) => receding::run(self, &rh, options),
             DriverSpec::GaussSeidel(gs) => gauss_seidel::run(self, &gs, options),
+            DriverSpec::Atc(a) => atc::run(self, &a, options),
         };
         report.wall_time_s = start.elapsed().as_secs_f64();
         report.warnings = self.model.warnings.clone();

@@ -30,3 +30,39 @@ pub struct SubproblemSpec {
     #[serde(default)]
     pub driver: Option<Box<DriverSpec>>,
 }
+
+/// The hierarchy of analytical target cascading, for the `atc` driver.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct AtcSpec {
+    /// The elements; exactly one has no parent (the top).
+    pub elements: Vec<AtcElementSpec>,
+}
+
+/// One element of an ATC hierarchy: its own components (its analysis), local design variables,
+/// objective and constraints, and the quantities it exchanges with its parent.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct AtcElementSpec {
+    /// Name.
+    pub name: String,
+    /// Its parent's name; none for the top element.
+    #[serde(default)]
+    pub parent: Option<String>,
+    /// The problem's components that make up its analysis, by name.
+    pub components: Vec<String>,
+    /// Its local design variables (the problem's, by name; their bounds apply).
+    #[serde(default)]
+    pub design_variables: Vec<String>,
+    /// Its objective, if it has one (usually only the top).
+    #[serde(default)]
+    pub objective: Option<ObjectiveSpec>,
+    /// Its local constraints, on its own components' outputs.
+    #[serde(default)]
+    pub constraints: IndexMap<String, ConstraintSpec>,
+    /// Linking quantities shared with the parent, by name. Each is a response the element
+    /// computes (an output of its components) or a copy it chooses (an input of them); the
+    /// parent holds a target for each, as one of its own inputs or as a free variable.
+    #[serde(default)]
+    pub links: Vec<String>,
+}

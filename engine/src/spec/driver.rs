@@ -33,6 +33,75 @@ pub enum DriverSpec {
     /// The file's `subproblems` optimized in turn, each over its own design variables with the
     /// others held, repeated to a fixed point (block Gauss–Seidel, the seed paper's scheme).
     GaussSeidel(GaussSeidelDriverSpec),
+    /// Analytical target cascading over the file's `atc` hierarchy: each element solves its own
+    /// NLP with augmented-Lagrangian penalties on its inconsistencies (alternating directions),
+    /// and an outer loop updates the multipliers and grows the weights (Tosserams et al. 2006).
+    Atc(AtcDriverSpec),
+}
+
+/// Settings of the `atc` driver.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct AtcDriverSpec {
+    /// Outer (multiplier-update) iterations at most.
+    #[serde(default = "default_atc_iterations")]
+    pub max_iterations: usize,
+    /// Converged when every inconsistency is below this (absolute)...
+    #[serde(default = "default_consistency")]
+    pub consistency_tolerance: f64,
+    /// ...and the top objective changed by less than this (relative to `max(1, |f|)`).
+    #[serde(default = "default_objective_change")]
+    pub objective_tolerance: f64,
+    /// Initial quadratic penalty weight of every link.
+    #[serde(default = "default_weight")]
+    pub initial_weight: f64,
+    /// Weight growth factor β. The default, 1, keeps the weights fixed: the alternating
+    /// (one solve per element per outer iteration) form converges with fixed weights, and
+    /// growing them stiffens the coupling between its solves until they stall short of the
+    /// optimum (Sellar from w = 3 with β = 1.1 stops at f = 4.60; Kim 2003 with the exact-inner-loop
+    /// values β = 2.2, γ = 0.4 at f = 18.1).
+    #[serde(default = "default_beta")]
+    pub beta: f64,
+    /// The weights grow when the inconsistency falls by less than this factor γ.
+    #[serde(default = "default_gamma")]
+    pub gamma: f64,
+}
+
+impl Default for AtcDriverSpec {
+    fn default() -> Self {
+        Self {
+            max_iterations: default_atc_iterations(),
+            consistency_tolerance: default_consistency(),
+            objective_tolerance: default_objective_change(),
+            initial_weight: default_weight(),
+            beta: default_beta(),
+            gamma: default_gamma(),
+        }
+    }
+}
+
+fn default_atc_iterations() -> usize {
+    200
+}
+
+fn default_consistency() -> f64 {
+    1e-5
+}
+
+fn default_objective_change() -> f64 {
+    1e-6
+}
+
+fn default_weight() -> f64 {
+    1.0
+}
+
+fn default_beta() -> f64 {
+    1.0
+}
+
+fn default_gamma() -> f64 {
+    0.4
 }
 
 /// Settings of the `gauss_seidel` driver.
@@ -146,6 +215,7 @@ impl DriverSpec {
             DriverSpec::Monolithic { .. } => "monolithic",
             DriverSpec::RecedingHorizon(_) => "receding_horizon",
             DriverSpec::GaussSeidel(_) => "gauss_seidel",
+            DriverSpec::Atc(_) => "atc",
         }
     }
 }

@@ -10,10 +10,10 @@ mod phase;
 mod values;
 
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
-pub use decomposition::SubproblemSpec;
+pub use decomposition::{AtcElementSpec, AtcSpec, SubproblemSpec};
 pub use driver::{
-    DriverSpec, ExplicitOutputs, GaussSeidelDriverSpec, HorizonWarmStart, MonolithicStart,
-    OptimizerSpec, RecedingHorizonSpec, TotalsMode,
+    AtcDriverSpec, DriverSpec, ExplicitOutputs, GaussSeidelDriverSpec, HorizonWarmStart,
+    MonolithicStart, OptimizerSpec, RecedingHorizonSpec, TotalsMode,
 };
 pub use phase::{
     guess_values, ControlSpec, DurationSpec, Guess, ParameterSpec, PhaseObjective, PhaseSpec,
@@ -70,6 +70,9 @@ pub struct ProblemSpec {
     /// Sub-problems, for the `gauss_seidel` driver (ignored by the others).
     #[serde(default)]
     pub subproblems: Vec<SubproblemSpec>,
+    /// The ATC hierarchy, for the `atc` driver (ignored by the others).
+    #[serde(default)]
+    pub atc: Option<AtcSpec>,
     /// Facts about the problem for tests and reports (published optimum, source).
     #[serde(default)]
     pub metadata: Metadata,
