@@ -173,7 +173,13 @@ impl Problem {
         };
         report.wall_time_s = start.elapsed().as_secs_f64();
         report.warnings = self.model.warnings.clone();
-        let (ce, cl) = self.model.core.counts();
+        let (mut ce, mut cl) = self.model.core.counts();
+        if let (DriverSpec::Atc(_), Some(plan)) = (&self.spec.driver, &self.atc) {
+            // the elements run their own analyses
+            let (e, l) = plan.counts();
+            ce += e;
+            cl += l;
+        }
         report.counts.component_evaluations = ce;
         report.counts.component_linearizations = cl;
         report

@@ -163,6 +163,14 @@ fn source_is_free(model: &Model, name: &str) -> Option<bool> {
 }
 
 impl AtcPlan {
+    /// Component evaluations and linearizations summed over the elements' analyses.
+    pub fn counts(&self) -> (usize, usize) {
+        self.elements.iter().fold((0, 0), |(e, l), el| {
+            let (ce, cl) = el.model.core.counts();
+            (e + ce, l + cl)
+        })
+    }
+
     /// Resolves the file's hierarchy and builds every element's analysis.
     pub fn resolve(
         spec: &ProblemSpec,
