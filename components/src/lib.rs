@@ -4,8 +4,11 @@
 //! `type:` name by [`register_all`].
 #![warn(missing_docs)]
 
+pub mod atmosphere;
 pub mod expr;
 pub mod sellar;
+#[cfg(test)]
+mod testing;
 
 use solstice_engine::registry::Registry;
 
@@ -16,6 +19,11 @@ pub fn register_all(registry: &mut Registry) {
         "expr",
         "outputs computed from formulas over the inputs (like OpenMDAO's ExecComp)",
         expr::ExprComponent::new,
+    );
+    registry.register_explicit(
+        "atmosphere.us76",
+        "U.S. Standard Atmosphere 1976 from geometric altitude: temperature, pressure, density, Sutherland viscosity, speed of sound",
+        atmosphere::Us76::new,
     );
     registry.register_explicit(
         "sellar.discipline1",

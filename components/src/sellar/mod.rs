@@ -16,34 +16,13 @@ pub use discipline2::{Discipline2, Discipline2Options};
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::testing::fd_check;
     use solstice_engine::prelude::*;
 
     /// OpenMDAO's converged MDA at z = (5, 2), x = 1 (openmdao/test_suite SellarDerivatives):
     /// each discipline must reproduce its own output from the other's.
     const Y1: f64 = 25.58830237;
     const Y2: f64 = 12.05848815;
-
-    fn fd_check(d: &mut dyn Discipline, x: &[f64]) {
-        let m = d.io().output_len();
-        let mut jac = vec![0.0; d.pattern().nnz()];
-        d.linearize(x, &[], &mut jac).unwrap();
-        let p = d.pattern().clone();
-        for (nz, &ad) in jac.iter().enumerate() {
-            let (i, j) = (p.rows[nz], p.cols[nz]);
-            let h = 1e-6 * x[j].abs().max(1.0);
-            let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
-            xp[j] += h;
-            xm[j] -= h;
-            let (mut fp, mut fm) = (vec![0.0; m], vec![0.0; m]);
-            d.solve(&xp, &mut fp).unwrap();
-            d.solve(&xm, &mut fm).unwrap();
-            let fd = (fp[i] - fm[i]) / (2.0 * h);
-            assert!(
-                (ad - fd).abs() < 1e-7 * fd.abs().max(1.0),
-                "({i},{j}): {ad} vs {fd}"
-            );
-        }
-    }
 
     #[test]
     fn discipline1_reproduces_openmdao_mda() {
@@ -52,7 +31,7 @@ mod tests {
         let mut y = [0.0];
         d.solve(&x, &mut y).unwrap();
         assert!((y[0] - Y1).abs() < 1e-7, "{}", y[0]);
-        fd_check(&mut d, &x);
+        fd_check(&mut d, &x, 1e-7);
     }
 
     #[test]
@@ -62,7 +41,7 @@ mod tests {
         let mut y = [0.0];
         d.solve(&x, &mut y).unwrap();
         assert!((y[0] - Y2).abs() < 1e-7, "{}", y[0]);
-        fd_check(&mut d, &x);
+        fd_check(&mut d, &x, 1e-7);
         // the |y1| guard keeps a negative y1 finite, as OpenMDAO's SellarDis2 does
         d.solve(&[5.0, 2.0, -4.0], &mut y).unwrap();
         assert!((y[0] - 9.0).abs() < 1e-15);

@@ -1,0 +1,71 @@
+//! Helpers for the components' tests: AD partials against central differences, and reference
+//! tables kept as CSV data.
+
+use solstice_engine::prelude::*;
+
+/// Every declared partial of an explicit discipline at `x` against a central difference, to
+/// `tol` relative (absolute below 1). The step is `1e-6·max(1, |x|)`.
+pub fn fd_check(d: &mut dyn Discipline, x: &[f64], tol: f64) {
+    let m = d.io().output_len();
+    let mut jac = vec![0.0; d.pattern().nnz()];
+    d.linearize(x, &[], &mut jac).unwrap();
+    let p = d.pattern().clone();
+    for (nz, &ad) in jac.iter().enumerate() {
+        let (i, j) = (p.rows[nz], p.cols[nz]);
+        let h = 1e-6 * x[j].abs().max(1.0);
+        let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+        xp[j] += h;
+        xm[j] -= h;
+        let (mut fp, mut fm) = (vec![0.0; m], vec![0.0; m]);
+        d.solve(&xp, &mut fp).unwrap();
+        d.solve(&xm, &mut fm).unwrap();
+        let fd = (fp[i] - fm[i]) / (2.0 * h);
+        // the difference quotient's own rounding: a few ulps of the output over h
+        let noise = 10.0 * f64::EPSILON * fp[i].abs().max(fm[i].abs()) / h;
+        assert!(
+            (ad - fd).abs() <= tol * fd.abs().max(1.0) + noise,
+            "d out[{i}] / d in[{j}] at {:?}: AD {ad} vs FD {fd}",
+            x[j]
+        );
+    }
+}
+
+/// A CSV table with a header row.
+pub struct Table {
+    header: Vec<String>,
+    rows: Vec<Vec<f64>>,
+}
+
+impl Table {
+    /// Parses comma-separated text; lines starting with `#` are comments.
+    pub fn parse(text: &str) -> Self {
+        let mut lines = text
+            .lines()
+            .map(str::trim)
+            .filter(|l| !l.is_empty() && !l.starts_with('#'));
+        let header = lines
+            .next()
+            .expect("a header")
+            .split(',')
+            .map(|s| s.trim().to_string())
+            .collect();
+        let rows = lines
+            .map(|l| {
+                l.split(',')
+                    .map(|v| v.trim().parse().expect("numbers"))
+                    .collect()
+            })
+            .collect();
+        Self { header, rows }
+    }
+
+    /// One column by name.
+    pub fn column(&self, name: &str) -> Vec<f64> {
+        let k = self
+            .header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("no column `{name}` in {:?}", self.header));
+        self.rows.iter().map(|r| r[k]).collect()
+    }
+}
