@@ -4,6 +4,7 @@
 //! `type:` name by [`register_all`].
 #![warn(missing_docs)]
 
+pub mod aero;
 pub mod atmosphere;
 pub mod expr;
 pub mod sellar;
@@ -19,6 +20,11 @@ pub fn register_all(registry: &mut Registry) {
         "expr",
         "outputs computed from formulas over the inputs (like OpenMDAO's ExecComp)",
         expr::ExprComponent::new,
+    );
+    registry.register_explicit(
+        "aero.srhale_wing",
+        "SRHALE wing: CL(α), parasitic drag fit in (α, Re), Oswald factor, lift and drag",
+        aero::SrhaleWing::new,
     );
     registry.register_explicit(
         "atmosphere.us76",

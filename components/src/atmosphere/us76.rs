@@ -234,9 +234,10 @@ mod tests {
     #[test]
     fn partials_match_central_differences_inside_every_layer() {
         // one point inside each layer, away from the kinks at the bases
-        let h = [5_000.0, 15_000.0, 18_288.0, 25_000.0, 40_000.0, 49_000.0, 60_000.0, 80_000.0];
-        let mut d =
-            AutoDiff::explicit_on(Us76::new(Default::default()).unwrap(), h.len()).unwrap();
+        let h = [
+            5_000.0, 15_000.0, 18_288.0, 25_000.0, 40_000.0, 49_000.0, 60_000.0, 80_000.0,
+        ];
+        let mut d = AutoDiff::explicit_on(Us76::new(Default::default()).unwrap(), h.len()).unwrap();
         fd_check(&mut d, &h, 1e-6);
     }
 
@@ -245,7 +246,11 @@ mod tests {
         let mut d = AutoDiff::explicit(Us76::new(Default::default()).unwrap()).unwrap();
         let mut out = vec![0.0; 5];
         let e = d.solve(&[90_000.0], &mut out).unwrap_err();
-        assert!(e.message.contains("outside the 1976 standard"), "{}", e.message);
+        assert!(
+            e.message.contains("outside the 1976 standard"),
+            "{}",
+            e.message
+        );
         assert!(Us76::new(Us76Options {
             gas_constant: -1.0,
             ..Default::default()

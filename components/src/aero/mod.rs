@@ -1,0 +1,5 @@
+//! Aerodynamics.
+
+mod srhale_wing;
+
+pub use srhale_wing::{SrhaleWing, SrhaleWingOptions};
