@@ -6,8 +6,12 @@
 
 pub mod aero;
 pub mod atmosphere;
+pub mod dynamics;
+pub mod energy;
 pub mod expr;
+pub mod propulsion;
 pub mod sellar;
+pub mod solar;
 #[cfg(test)]
 mod testing;
 
@@ -30,6 +34,36 @@ pub fn register_all(registry: &mut Registry) {
         "atmosphere.us76",
         "U.S. Standard Atmosphere 1976 from geometric altitude: temperature, pressure, density, Sutherland viscosity, speed of sound",
         atmosphere::Us76::new,
+    );
+    registry.register_explicit(
+        "dynamics.point_mass",
+        "point-mass flight dynamics, thrust along the velocity: the six rates",
+        dynamics::PointMass::new,
+    );
+    registry.register_explicit(
+        "energy.balance",
+        "power balance P_total = P_solar + P_battery − P_propulsion − P_payload and the battery rate",
+        energy::Balance::new,
+    );
+    registry.register_explicit(
+        "battery",
+        "battery capacity, state of charge, potential and total energy",
+        energy::Battery::new,
+    );
+    registry.register_explicit(
+        "propulsion.actuator_disk",
+        "momentum-theory propeller with thrust as the control, and motor efficiency",
+        propulsion::ActuatorDisk::new,
+    );
+    registry.register_explicit(
+        "solar.obliquity",
+        "cosine between the sun and the wing's normal, smoothly clipped at zero",
+        solar::Obliquity::new,
+    );
+    registry.register_explicit(
+        "solar.panels",
+        "GaAs panel efficiency and solar power",
+        solar::Panels::new,
     );
     registry.register_explicit(
         "sellar.discipline1",

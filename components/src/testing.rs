@@ -4,7 +4,7 @@
 use solstice_engine::prelude::*;
 
 /// Every declared partial of an explicit discipline at `x` against a central difference, to
-/// `tol` relative (absolute below 1). The step is `1e-6·|x|` (at least 1e-12), so that inputs of
+/// `tol` relative (absolute below 1). The step is `1e-6·|x|` (1e-7 at zero), so that inputs of
 /// small magnitude (a viscosity of 1e-5 Pa·s) are not stepped across their own size.
 pub fn fd_check(d: &mut dyn Discipline, x: &[f64], tol: f64) {
     let m = d.io().output_len();
@@ -13,7 +13,7 @@ pub fn fd_check(d: &mut dyn Discipline, x: &[f64], tol: f64) {
     let p = d.pattern().clone();
     for (nz, &ad) in jac.iter().enumerate() {
         let (i, j) = (p.rows[nz], p.cols[nz]);
-        let h = 1e-6 * x[j].abs().max(1e-6);
+        let h = if x[j] == 0.0 { 1e-7 } else { 1e-6 * x[j].abs() };
         let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
         xp[j] += h;
         xm[j] -= h;

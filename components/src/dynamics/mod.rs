@@ -1,0 +1,5 @@
+//! Flight dynamics.
+
+mod point_mass;
+
+pub use point_mass::{PointMass, PointMassOptions};

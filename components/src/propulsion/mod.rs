@@ -1,0 +1,5 @@
+//! Propulsion.
+
+mod actuator_disk;
+
+pub use actuator_disk::{ActuatorDisk, ActuatorDiskOptions};
