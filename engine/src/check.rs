@@ -95,7 +95,8 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
         for j in 0..ncols {
             let (mut xp, mut xm, mut yp, mut ym) = (x0.clone(), x0.clone(), y0.clone(), y0.clone());
             let base = if j < n_in { x0[j] } else { y0[j - n_in] };
-            let step = h * base.abs().max(1.0);
+            // relative to the value (a viscosity of 1e-5 Pa·s is not stepped by 1e-6), `h` at zero
+            let step = if base == 0.0 { h } else { h * base.abs() };
             if j < n_in {
                 xp[j] += step;
                 xm[j] -= step;
