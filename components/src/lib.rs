@@ -61,6 +61,11 @@ pub fn register_all(registry: &mut Registry) {
         solar::Obliquity::new,
     );
     registry.register_explicit(
+        "solar.position",
+        "sun zenith and azimuth for a site and day (NREL SPA, tabulated and interpolated smoothly in time)",
+        solar::Position::new,
+    );
+    registry.register_explicit(
         "solar.panels",
         "GaAs panel efficiency and solar power",
         solar::Panels::new,

@@ -1,7 +1,10 @@
-//! Solar capture: the wing's obliquity to the sun and the panels' power.
+//! The sun and solar capture: its position along the trajectory, the wing's obliquity to it,
+//! and the panels' power.
 
 mod obliquity;
 mod panels;
+mod position;
 
 pub use obliquity::{Obliquity, ObliquityOptions};
 pub use panels::{Panels, PanelsOptions};
+pub use position::{spa, Position, PositionOptions};
