@@ -66,6 +66,11 @@ pub fn register_all(registry: &mut Registry) {
         solar::Position::new,
     );
     registry.register_explicit(
+        "solar.clear_sky",
+        "broadband clear-sky direct normal irradiance at altitude (Bird–Hulstrom transmittances)",
+        solar::ClearSky::new,
+    );
+    registry.register_explicit(
         "solar.panels",
         "GaAs panel efficiency and solar power",
         solar::Panels::new,
