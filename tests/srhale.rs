@@ -36,3 +36,36 @@ fn an_altitude_outside_the_atmosphere_is_a_clear_error() {
         r.message
     );
 }
+
+/// The design day's sun and flux at 20 km, on the 1-minute grid from local midnight, with the
+/// columns other tools read.
+#[test]
+fn solar_day_writes_the_sun_and_flux_columns() {
+    let mut p = common::load("srhale/solar_day.yaml", &[]).unwrap();
+    let r = p.run(&Default::default());
+    assert_eq!(r.status, "converged", "{}", r.message);
+    let (cols, rows) = p.timeseries().unwrap();
+    assert_eq!(rows.len(), 1441);
+    let col = |name: &str| cols.iter().position(|c| c == name).unwrap();
+    let (t, z, a, q) = (
+        col("local_time_h"),
+        col("zenith_deg"),
+        col("azimuth_deg"),
+        col("dni_w_m2"),
+    );
+    // local noon: the sun due south near its lowest winter zenith (90 − 35.09 + 23.44 ≈ 58.5°)
+    let noon = &rows[720];
+    assert_eq!(noon[t], 12.0);
+    assert!(
+        (noon[z] - 58.5).abs() < 0.2 && (noon[a] - 180.0).abs() < 3.0,
+        "{noon:?}"
+    );
+    // night is dark, the day bright, and the day's DNI energy within 2 % of SMARTS's
+    // (the reference folder's 2016-12-21 table sums to 12,531 Wh/m² over its 1441 minutes)
+    assert_eq!(rows[0][q], 0.0);
+    let wh: f64 = rows.iter().map(|r| r[q] / 60.0).sum();
+    assert!((wh - 12531.0).abs() < 0.02 * 12531.0, "{wh} Wh/m²");
+    // the state integrates the panel power
+    let kwh = r.objective.unwrap().value / 3.6e6;
+    assert!(kwh > 40.0 && kwh < 120.0, "{kwh}");
+}

@@ -112,10 +112,11 @@ impl Position {
                 options.step, options.span
             ));
         }
-        let n = (options.span / options.step).ceil() as usize + 1;
+        // one node before midnight too, so that a trajectory starting at 0 can be differenced
+        let n = (options.span / options.step).ceil() as usize + 2;
         let (mut zenith, mut azimuth) = (Vec::with_capacity(n), Vec::with_capacity(n));
         for k in 0..n {
-            let (z, a) = spa(&options, k as f64 * options.step)?;
+            let (z, a) = spa(&options, (k as f64 - 1.0) * options.step)?;
             zenith.push(z.to_radians());
             let mut a = a.to_radians();
             if let Some(&prev) = azimuth.last() {
@@ -140,13 +141,14 @@ impl Position {
     /// The table's value at `t` (s) by cubic Hermite interpolation.
     fn interpolate<S: Scalar>(&self, table: &[f64], t: S) -> Result<S, ComputeError> {
         let h = self.options.step;
-        let x = t.value() / h;
+        let x = t.value() / h + 1.0;
         let last = table.len() - 1;
         if !(x >= 0.0 && x <= last as f64) {
             return Err(ComputeError::new(format!(
-                "time {} s is outside the sun table (0 to {} s after local midnight of {:?})",
+                "time {} s is outside the sun table ({} to {} s after local midnight of {:?})",
                 t.value(),
-                last as f64 * h,
+                -h,
+                (last as f64 - 1.0) * h,
                 self.options.date
             )));
         }
@@ -156,7 +158,7 @@ impl Position {
             (table[b] - table[a]) / (b - a) as f64
         };
         let (p0, p1, m0, m1) = (table[k], table[k + 1], slope(k), slope(k + 1));
-        let s = t / h - k as f64;
+        let s = t / h + (1.0 - k as f64);
         let s2 = s * s;
         let s3 = s2 * s;
         Ok((s3 * 2.0 - s2 * 3.0 + 1.0) * p0
@@ -286,7 +288,7 @@ mod tests {
         let mut d = AutoDiff::explicit_on(Position::new(Default::default()).unwrap(), 3).unwrap();
         fd_check(&mut d, &[30_000.0, 43_210.0, 61_111.0], 1e-5);
         let mut y = [0.0; 6];
-        let e = d.solve(&[-5.0, 0.0, 0.0], &mut y).unwrap_err();
+        let e = d.solve(&[-65.0, 0.0, 0.0], &mut y).unwrap_err();
         assert!(e.message.contains("outside the sun table"), "{}", e.message);
         let e = Position::new(PositionOptions {
             latitude: 95.0,

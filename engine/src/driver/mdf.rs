@@ -317,7 +317,13 @@ pub(super) fn base_report(
             let satisfied = value
                 .iter()
                 .enumerate()
-                .all(|(k, &v)| v >= c.lower[k] - tol && v <= c.upper[k] + tol);
+                // the optimizer's tolerance applies to the scaled constraint; an interior
+                // point also relaxes each bound by 1e-8 of its size (IPOPT's bound_relax_factor)
+                .all(|(k, &v)| {
+                    let t = tol / c.scaler[k].abs().max(f64::MIN_POSITIVE);
+                    let relax = |b: f64| t + 1e-8 * b.abs().max(1.0);
+                    v >= c.lower[k] - relax(c.lower[k]) && v <= c.upper[k] + relax(c.upper[k])
+                });
             (
                 c.name.clone(),
                 ConstraintReport {
