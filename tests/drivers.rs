@@ -205,3 +205,36 @@ fn atc_without_a_hierarchy_says_what_is_missing() {
     assert_eq!(r.status, "failed");
     assert!(r.message.contains("needs `atc.elements`"), "{}", r.message);
 }
+
+/// With an inner loop (the element solves repeated until targets and responses settle) the
+/// weights may grow, as in Tosserams et al.'s exact form: fewer outer iterations, a tighter
+/// answer, more element solves.
+#[test]
+fn atc_with_an_inner_loop_grows_its_weights_safely() {
+    let set = "driver={type: atc, inner_iterations: 30, inner_tolerance: 1.0e-7, beta: 2.2}";
+    for (rel, extra, optimum) in [
+        ("atc/kim2003.yaml", None, KIM_OPT),
+        ("sellar/mdf.yaml", Some("driver.type=atc"), F_OPT),
+    ] {
+        let mut args = vec![set];
+        if let Some(e) = extra {
+            args.insert(0, e);
+        }
+        let r = common::run(rel, &args);
+        assert_eq!(r.status, "converged", "{rel}: {}", r.message);
+        let f = r.objective.unwrap().value;
+        assert!((f - optimum).abs() < 1e-5 * optimum, "{rel}: f = {f}");
+        assert!(r.metrics["consistency"].as_f64().unwrap() < 1e-5);
+        let history = r.metrics["iterations"].as_array().unwrap();
+        let w: Vec<f64> = history
+            .iter()
+            .map(|h| h["max_weight"].as_f64().unwrap())
+            .collect();
+        assert!(w.last().unwrap() > &w[0], "the weights grew: {w:?}");
+        assert!(
+            r.iterations < 30,
+            "{rel}: {} outer iterations",
+            r.iterations
+        );
+    }
+}

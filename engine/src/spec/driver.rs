@@ -65,6 +65,22 @@ pub struct AtcDriverSpec {
     /// The weights grow when the inconsistency falls by less than this factor γ.
     #[serde(default = "default_gamma")]
     pub gamma: f64,
+    /// Passes of element solves per multiplier update, at most. One is the alternating
+    /// (ADMM) form; more repeat the passes with the multipliers held until targets and
+    /// responses change by less than `inner_tolerance`, which lets the weights grow safely.
+    #[serde(default = "default_inner_iterations")]
+    pub inner_iterations: usize,
+    /// Settling tolerance of the inner passes (absolute).
+    #[serde(default = "default_inner_tolerance")]
+    pub inner_tolerance: f64,
+}
+
+fn default_inner_iterations() -> usize {
+    1
+}
+
+fn default_inner_tolerance() -> f64 {
+    1e-6
 }
 
 impl Default for AtcDriverSpec {
@@ -76,6 +92,8 @@ impl Default for AtcDriverSpec {
             initial_weight: default_weight(),
             beta: default_beta(),
             gamma: default_gamma(),
+            inner_iterations: default_inner_iterations(),
+            inner_tolerance: default_inner_tolerance(),
         }
     }
 }

@@ -9,7 +9,8 @@
 //!
 //! One outer iteration solves every element once, top-down, each with the other side of its
 //! links held at its latest value (the alternating-direction form of Tosserams, Etman,
-//! Papalambros and Rooda, Struct. Multidisc. Optim. 31, 2006). Then the multipliers step,
+//! Papalambros and Rooda, Struct. Multidisc. Optim. 31, 2006), or repeats such passes until the
+//! targets and responses settle (`inner_iterations`, their exact form). Then the multipliers step,
 //! `v ← v + 2 w ∘ w ∘ c`, and the weights grow, `w ← β w`, unless the inconsistency fell by
 //! the factor γ. It stops when every inconsistency is below `consistency_tolerance` and the
 //! top objective changed by less than `objective_tolerance`.
@@ -512,88 +513,107 @@ fn cascade(
     for iteration in 1..=atc.max_iterations {
         outer = iteration;
         let targets_before: Vec<Vec<f64>> = links.iter().map(|l| l.t.clone()).collect();
-        #[allow(clippy::needless_range_loop)] // k indexes the elements and their extras alike
-        for k in 0..n {
-            let mut penalties = Vec::new();
-            for l in links
-                .iter()
-                .filter(|l| plan.elements[l.child].parent == Some(k))
-            {
-                let (_, start) = plan.elements[k].held[&l.name];
-                penalties.push(Penalty {
-                    place: Place::Variables(start),
-                    moves_target: true,
-                    other: l.r.clone(),
-                    v: l.v.clone(),
-                    w: l.w.clone(),
-                });
-            }
-            for l in links.iter().filter(|l| l.child == k) {
-                let place = plan.elements[k]
-                    .up
+        // the inner loop: one pass is ADMM; more repeat the alternating solves with the
+        // multipliers held until the targets and responses settle (the exact form)
+        for pass in 0..atc.inner_iterations.max(1) {
+            let settled_before: Vec<(Vec<f64>, Vec<f64>)> =
+                links.iter().map(|l| (l.t.clone(), l.r.clone())).collect();
+            #[allow(clippy::needless_range_loop)] // k indexes the elements and their extras alike
+            for k in 0..n {
+                let mut penalties = Vec::new();
+                for l in links
                     .iter()
-                    .find(|u| u.0 == l.name)
-                    .map(|u| u.2);
-                penalties.push(Penalty {
-                    place: place.expect("every link has a child side"),
-                    moves_target: false,
-                    other: l.t.clone(),
-                    v: l.v.clone(),
-                    w: l.w.clone(),
-                });
-            }
-            let e = &mut plan.elements[k];
-            let mut targets = e.targets.clone();
-            for d in targets.design.iter_mut() {
-                let core = &e.model.core;
-                d.initial = Some(core.values[core.global_range(&d.var)].to_vec());
-            }
-            let (x, ok) = {
-                let inner = match MdfProblem::new(&mut e.model, &targets, TotalsMode::Auto) {
-                    Ok(p) => p,
-                    Err(m) => {
-                        return mdf::base_report(
-                            problem,
-                            optimizer.name(),
-                            "failed",
-                            format!("element `{}`: {m}", plan.elements[k].name),
-                        )
-                    }
-                };
-                let mut nlp = ElementNlp {
-                    inner,
-                    objective_weight: if e.has_objective { 1.0 } else { 0.0 },
-                    constraints: e.constraints,
-                    extra: e
-                        .extra
+                    .filter(|l| plan.elements[l.child].parent == Some(k))
+                {
+                    let (_, start) = plan.elements[k].held[&l.name];
+                    penalties.push(Penalty {
+                        place: Place::Variables(start),
+                        moves_target: true,
+                        other: l.r.clone(),
+                        v: l.v.clone(),
+                        w: l.w.clone(),
+                    });
+                }
+                for l in links.iter().filter(|l| l.child == k) {
+                    let place = plan.elements[k]
+                        .up
                         .iter()
-                        .zip(&extras[k])
-                        .map(|(b, &x)| (b.0, b.1, x))
-                        .collect(),
-                    penalties,
+                        .find(|u| u.0 == l.name)
+                        .map(|u| u.2);
+                    penalties.push(Penalty {
+                        place: place.expect("every link has a child side"),
+                        moves_target: false,
+                        other: l.t.clone(),
+                        v: l.v.clone(),
+                        w: l.w.clone(),
+                    });
+                }
+                let e = &mut plan.elements[k];
+                let mut targets = e.targets.clone();
+                for d in targets.design.iter_mut() {
+                    let core = &e.model.core;
+                    d.initial = Some(core.values[core.global_range(&d.var)].to_vec());
+                }
+                let (x, ok) = {
+                    let inner = match MdfProblem::new(&mut e.model, &targets, TotalsMode::Auto) {
+                        Ok(p) => p,
+                        Err(m) => {
+                            return mdf::base_report(
+                                problem,
+                                optimizer.name(),
+                                "failed",
+                                format!("element `{}`: {m}", plan.elements[k].name),
+                            )
+                        }
+                    };
+                    let mut nlp = ElementNlp {
+                        inner,
+                        objective_weight: if e.has_objective { 1.0 } else { 0.0 },
+                        constraints: e.constraints,
+                        extra: e
+                            .extra
+                            .iter()
+                            .zip(&extras[k])
+                            .map(|(b, &x)| (b.0, b.1, x))
+                            .collect(),
+                        penalties,
+                    };
+                    let result = super::solve::optimize(&optimizer, &mut nlp, &quiet);
+                    let x = result.point.x.clone();
+                    // leave the analysis at the element's answer
+                    let _ = crate::nlp::Nlp::objective(&mut nlp, &x);
+                    (x, result.status.as_str() == "converged")
                 };
-                let result = super::solve::optimize(&optimizer, &mut nlp, &quiet);
-                let x = result.point.x.clone();
-                // leave the analysis at the element's answer
-                let _ = crate::nlp::Nlp::objective(&mut nlp, &x);
-                (x, result.status.as_str() == "converged")
-            };
-            solves += 1;
-            if !ok {
-                last_failure = Some(e.name.clone());
+                solves += 1;
+                if !ok {
+                    last_failure = Some(e.name.clone());
+                }
+                let n_inner: usize = e.targets.design.iter().map(|d| d.var.size).sum();
+                extras[k] = x[n_inner..].to_vec();
+                for l in links.iter_mut() {
+                    if plan.elements[l.child].parent == Some(k) {
+                        let (size, start) = plan.elements[k].held[&l.name];
+                        l.t = x[start..start + size].to_vec();
+                    }
+                    if l.child == k {
+                        let e = &plan.elements[k];
+                        let (_, size, place) = e.up.iter().find(|u| u.0 == l.name).expect("link");
+                        l.r = side_value(e, *place, *size, &extras[k]);
+                    }
+                }
             }
-            let n_inner: usize = e.targets.design.iter().map(|d| d.var.size).sum();
-            extras[k] = x[n_inner..].to_vec();
-            for l in links.iter_mut() {
-                if plan.elements[l.child].parent == Some(k) {
-                    let (size, start) = plan.elements[k].held[&l.name];
-                    l.t = x[start..start + size].to_vec();
-                }
-                if l.child == k {
-                    let e = &plan.elements[k];
-                    let (_, size, place) = e.up.iter().find(|u| u.0 == l.name).expect("link");
-                    l.r = side_value(e, *place, *size, &extras[k]);
-                }
+            let inner_change = links
+                .iter()
+                .zip(&settled_before)
+                .flat_map(|(l, (t, r))| {
+                    l.t.iter()
+                        .zip(t)
+                        .chain(l.r.iter().zip(r))
+                        .map(|(a, b)| (a - b).abs())
+                })
+                .fold(0.0, f64::max);
+            if pass > 0 && inner_change < atc.inner_tolerance {
+                break;
             }
         }
         let norm = links
