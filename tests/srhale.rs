@@ -69,3 +69,22 @@ fn solar_day_writes_the_sun_and_flux_columns() {
     let kwh = r.objective.unwrap().value / 3.6e6;
     assert!(kwh > 40.0 && kwh < 120.0, "{kwh}");
 }
+
+#[test]
+fn a_bad_site_or_a_time_outside_the_sun_table_is_a_clear_error() {
+    let e = common::load(
+        "srhale/solar_day.yaml",
+        &["phase.components[1].options.latitude=95"],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("latitude 95") && e.contains("solar_day.yaml:20:16"),
+        "{e}"
+    );
+    let r = common::run("srhale/solar_day.yaml", &["phase.initial_time=90000"]);
+    assert_eq!(r.status, "failed");
+    assert!(r.message.contains("outside the sun table"), "{}", r.message);
+    // a vectorized input is summarized, not printed whole
+    assert!(r.message.contains("(1441 values)"), "{}", r.message);
+}

@@ -65,8 +65,18 @@ fn format_inputs(inputs: &[(String, Vec<f64>)]) -> String {
         .map(|(n, v)| {
             if v.len() == 1 {
                 format!("{n} = {}", v[0])
-            } else {
+            } else if v.len() <= 6 {
                 format!("{n} = {v:?}")
+            } else {
+                // a vectorized input: its ends and its size, not a thousand numbers
+                format!(
+                    "{n} = [{}, {}, {}, …, {}] ({} values)",
+                    v[0],
+                    v[1],
+                    v[2],
+                    v[v.len() - 1],
+                    v.len()
+                )
             }
         })
         .collect();

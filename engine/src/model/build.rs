@@ -35,7 +35,10 @@ pub fn build_model(
     let mut slots = Vec::with_capacity(spec.components.len());
     let mut seen: HashMap<&str, usize> = HashMap::new();
     for (i, c) in spec.components.iter().enumerate() {
-        let here = format!("components[{i}]");
+        let here = c
+            .origin
+            .clone()
+            .unwrap_or_else(|| format!("components[{i}]"));
         if let Some(first) = seen.insert(c.name.as_str(), i) {
             return Err(invalid(
                 map.locate(&format!("{here}.name")),

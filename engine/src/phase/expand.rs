@@ -105,9 +105,10 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
     let n = g.tau.len();
     let last = n - 1;
 
-    for c in &phase.components {
+    for (j, c) in phase.components.iter().enumerate() {
         let mut c = c.clone();
         c.nodes = Some(n);
+        c.origin = Some(format!("phase.components[{j}]"));
         if c.promotes.is_empty() {
             c.promotes = vec!["*".into()];
         }
@@ -119,6 +120,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
         options,
         promotes: vec!["*".into()],
         nodes: None,
+        origin: Some("phase".into()),
     };
     spec.components.push(builtin(
         "phase_time",

@@ -111,6 +111,10 @@ pub struct ComponentSpec {
     /// Time nodes the component is vectorized over (set by a phase; 1 outside one).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub nodes: Option<usize>,
+    /// Where the component was written, when not at `components[i]` (a phase's components).
+    #[serde(skip)]
+    #[schemars(skip)]
+    pub origin: Option<String>,
 }
 
 /// A connection from an output to an input.
