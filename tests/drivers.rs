@@ -140,6 +140,8 @@ fn kim2003_under_atc_mdf_and_monolithic() {
     assert_eq!(history.len(), r.iterations);
     // three elements, each solved once per outer iteration
     assert_eq!(r.metrics["element_solves"], 3 * r.iterations);
+    // the elements' own analyses are counted as discipline evaluations
+    assert!(r.counts.component_evaluations as u64 > r.metrics["element_solves"].as_u64().unwrap());
     assert!(history[0]["consistency"].as_f64().unwrap() > 0.1);
 
     for set in [

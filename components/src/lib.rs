@@ -9,6 +9,7 @@ pub mod atmosphere;
 pub mod dynamics;
 pub mod energy;
 pub mod expr;
+mod options;
 pub mod propulsion;
 pub mod sellar;
 pub mod solar;

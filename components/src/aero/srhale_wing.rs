@@ -85,16 +85,12 @@ struct Handles {
 impl SrhaleWing {
     /// The wing with these options.
     pub fn new(options: SrhaleWingOptions) -> Result<Self, String> {
-        for (name, v) in [
+        crate::options::require_positive(&[
             ("area", options.area),
             ("aspect_ratio", options.aspect_ratio),
             ("chord", options.chord),
             ("inviscid_efficiency", options.inviscid_efficiency),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("`{name}` must be positive, found {v}"));
-            }
-        }
+        ])?;
         Ok(Self {
             options,
             handles: None,

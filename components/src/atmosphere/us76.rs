@@ -87,7 +87,7 @@ struct Handles {
 impl Us76 {
     /// The atmosphere with these constants.
     pub fn new(options: Us76Options) -> Result<Self, String> {
-        for (name, v) in [
+        crate::options::require_positive(&[
             ("sea_level_temperature", options.sea_level_temperature),
             ("sea_level_pressure", options.sea_level_pressure),
             ("earth_radius", options.earth_radius),
@@ -95,11 +95,7 @@ impl Us76 {
             ("gas_constant", options.gas_constant),
             ("gamma", options.gamma),
             ("sutherland_beta", options.sutherland_beta),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("`{name}` must be positive, found {v}"));
-            }
-        }
+        ])?;
         let k = options.hydrostatic_constant;
         let mut bases = vec![(options.sea_level_temperature, options.sea_level_pressure)];
         for w in LAYERS.windows(2) {

@@ -38,9 +38,7 @@ pub struct PointMass {
 impl PointMass {
     /// The model with these options.
     pub fn new(options: PointMassOptions) -> Result<Self, String> {
-        if !(options.g.is_finite() && options.g > 0.0) {
-            return Err(format!("`g` must be positive, found {}", options.g));
-        }
+        crate::options::require_positive(&[("g", options.g)])?;
         Ok(Self {
             options,
             handles: None,

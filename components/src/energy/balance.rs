@@ -125,11 +125,10 @@ pub struct Battery {
 impl Battery {
     /// The battery with these options.
     pub fn new(options: BatteryOptions) -> Result<Self, String> {
-        if !(options.specific_energy_wh_per_kg.is_finite()
-            && options.specific_energy_wh_per_kg > 0.0)
-        {
-            return Err("`specific_energy_wh_per_kg` must be positive".into());
-        }
+        crate::options::require_positive(&[(
+            "specific_energy_wh_per_kg",
+            options.specific_energy_wh_per_kg,
+        )])?;
         Ok(Self {
             options,
             handles: None,

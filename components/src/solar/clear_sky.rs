@@ -91,9 +91,10 @@ impl ClearSky {
         if !(1..=12).contains(&m) || !(1..=31).contains(&d) {
             return Err(format!("date {y}-{m}-{d} is not a calendar date"));
         }
-        if !(options.solar_constant > 0.0 && options.spectral_factor > 0.0) {
-            return Err("`solar_constant` and `spectral_factor` must be positive".into());
-        }
+        crate::options::require_positive(&[
+            ("solar_constant", options.solar_constant),
+            ("spectral_factor", options.spectral_factor),
+        ])?;
         let r = earth_sun_distance(y, m, d);
         Ok(Self {
             extraterrestrial: options.solar_constant / (r * r),

@@ -37,12 +37,7 @@ pub struct Obliquity {
 impl Obliquity {
     /// The component with these options.
     pub fn new(options: ObliquityOptions) -> Result<Self, String> {
-        if !(options.clip_width.is_finite() && options.clip_width > 0.0) {
-            return Err(format!(
-                "`clip_width` must be positive, found {}",
-                options.clip_width
-            ));
-        }
+        crate::options::require_positive(&[("clip_width", options.clip_width)])?;
         Ok(Self {
             options,
             handles: None,

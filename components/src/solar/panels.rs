@@ -54,9 +54,7 @@ pub struct Panels {
 impl Panels {
     /// The panels with these options.
     pub fn new(options: PanelsOptions) -> Result<Self, String> {
-        if !(options.area.is_finite() && options.area > 0.0) {
-            return Err(format!("`area` must be positive, found {}", options.area));
-        }
+        crate::options::require_positive(&[("area", options.area)])?;
         Ok(Self {
             options,
             handles: None,

@@ -173,15 +173,10 @@ impl Problem {
         };
         report.wall_time_s = start.elapsed().as_secs_f64();
         report.warnings = self.model.warnings.clone();
-        let (mut ce, mut cl) = self.model.core.counts();
-        if let (DriverSpec::Atc(_), Some(plan)) = (&self.spec.driver, &self.atc) {
-            // the elements run their own analyses
-            let (e, l) = plan.counts();
-            ce += e;
-            cl += l;
-        }
-        report.counts.component_evaluations = ce;
-        report.counts.component_linearizations = cl;
+        // on top of what a driver counted in models of its own (ATC elements)
+        let (ce, cl) = self.model.core.counts();
+        report.counts.component_evaluations += ce;
+        report.counts.component_linearizations += cl;
         report
     }
 

@@ -158,6 +158,39 @@ fn element_spec(spec: &ProblemSpec, components: &[String]) -> ProblemSpec {
     s
 }
 
+/// Element `i`'s spec and analysis: its components only, with the problem's inputs it has.
+fn element_analysis(
+    spec: &ProblemSpec,
+    registry: &Registry,
+    map: &SourceMap,
+    i: usize,
+) -> Result<(ProblemSpec, Model), SetupError> {
+    let e = &spec.atc.as_ref().expect("called with a hierarchy").elements[i];
+    let known: Vec<&str> = spec.components.iter().map(|c| c.name.as_str()).collect();
+    for (j, c) in e.components.iter().enumerate() {
+        if !known.contains(&c.as_str()) {
+            return Err(SetupError::Unknown {
+                location: map.locate(&format!("atc.elements[{i}].components[{j}]")),
+                what: format!("component of element `{}`", e.name),
+                name: c.clone(),
+                suggestions: suggest(c, known.iter().copied()),
+            });
+        }
+    }
+    let mut s = element_spec(spec, &e.components);
+    // the builder rejects inputs no component has, so keep only this analysis's: build it
+    // once without them to learn its variables
+    let probe = {
+        let mut p = s.clone();
+        p.inputs.clear();
+        build_model(&p, registry, map)?
+    };
+    s.inputs
+        .retain(|name, _| probe.core.find_source(name).is_ok());
+    let model = build_model(&s, registry, map)?;
+    Ok((s, model))
+}
+
 fn source_is_free(model: &Model, name: &str) -> Option<bool> {
     let s = model.core.find_source(name).ok()?;
     Some(model.core.sources[s].owner.is_none())
@@ -180,31 +213,16 @@ impl AtcPlan {
     ) -> Result<Self, SetupError> {
         let atc = spec.atc.as_ref().expect("called with a hierarchy");
         let order = order(spec, map)?;
-        let known: Vec<&str> = spec.components.iter().map(|c| c.name.as_str()).collect();
+        // every element's analysis, built once (a parent reads its children's for link sizes)
+        let mut analyses = Vec::with_capacity(atc.elements.len());
+        for i in 0..atc.elements.len() {
+            analyses.push(Some(element_analysis(spec, registry, map, i)?));
+        }
         let mut elements: Vec<Element> = Vec::new();
         for &(i, parent) in &order {
             let e = &atc.elements[i];
             let here = format!("atc.elements[{i}]");
-            for (j, c) in e.components.iter().enumerate() {
-                if !known.contains(&c.as_str()) {
-                    return Err(SetupError::Unknown {
-                        location: map.locate(&format!("{here}.components[{j}]")),
-                        what: format!("component of element `{}`", e.name),
-                        name: c.clone(),
-                        suggestions: suggest(c, known.iter().copied()),
-                    });
-                }
-            }
-            let mut s = element_spec(spec, &e.components);
-            // keep only the inputs this analysis has
-            let probe = {
-                let mut p = s.clone();
-                p.inputs.clear();
-                build_model(&p, registry, map)?
-            };
-            s.inputs
-                .retain(|name, _| probe.core.find_source(name).is_ok());
-            let model = build_model(&s, registry, map)?;
+            let (s, model) = analyses[i].take().expect("each element once");
             // variables: locals, then the copies it chooses, then the targets it holds
             let mut dv: IndexMap<String, DesignVariableSpec> = IndexMap::new();
             for (j, name) in e.design_variables.iter().enumerate() {
@@ -344,13 +362,12 @@ impl AtcPlan {
                     }
                     None => {
                         // a free target: its size from the child that computes or copies it
+                        // (children come after their parent, so theirs are still here)
                         let size = children
                             .iter()
                             .find_map(|&c| {
-                                let spec_c = element_spec(spec, &atc.elements[c].components);
-                                build_model(&spec_c, registry, map)
-                                    .ok()
-                                    .and_then(|m| m.core.resolve(l).ok().map(|r| r.size))
+                                let (_, m) = analyses[c].as_ref()?;
+                                m.core.resolve(l).ok().map(|r| r.size)
                             })
                             .unwrap_or(1);
                         let b = bounds_of(l);
@@ -702,6 +719,11 @@ fn cascade(
     let mut report = mdf::base_report(problem, optimizer.name(), status, message);
     report.iterations = outer;
     report.counts.model_evaluations = solves;
+    // the elements run their own analyses; Problem::run adds the main model's
+    (
+        report.counts.component_evaluations,
+        report.counts.component_linearizations,
+    ) = plan.counts();
     let final_norm = history
         .last()
         .and_then(|h| h["consistency"].as_f64())

@@ -274,17 +274,6 @@ impl<'a> MonolithicProblem<'a> {
         })
     }
 
-    /// Starts the optimizer from these multipliers (a warm start).
-    pub fn set_initial_duals(&mut self, duals: Duals) {
-        self.duals = Some(duals);
-    }
-
-    /// Starts the optimizer from this point instead of the model's values.
-    pub fn set_initial_point(&mut self, x: Vec<f64>) {
-        assert_eq!(x.len(), self.x0.len(), "one value per variable");
-        self.x0 = x;
-    }
-
     /// The solve's multipliers by name: each design variable's bound multipliers and each
     /// constraint's (consistency rows are left out: they have no name a related problem shares).
     pub fn named_duals(&self, lambda: &[f64], z: &(Vec<f64>, Vec<f64>)) -> super::NamedDuals {
