@@ -1,5 +1,7 @@
 //! `solstice`: run, check and inspect MDO problems written in YAML.
 
+mod plot;
+
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use solstice_engine::check::check_partials;
@@ -152,10 +154,12 @@ fn real_main() -> Result<ExitCode> {
                 .with_context(|| format!("writing {}", path.display()))?;
             print_summary(&report);
             println!("report: {}", path.display());
-            if let Some((columns, rows)) = problem.timeseries() {
+            if let Some(solstice_engine::driver::TimeSeries { columns, rows }) =
+                report.timeseries.clone().or_else(|| problem.timeseries())
+            {
                 let mut csv = columns.join(",");
                 csv.push('\n');
-                for row in rows {
+                for row in &rows {
                     let cells: Vec<String> = row.iter().map(|v| format!("{v:.12e}")).collect();
                     csv.push_str(&cells.join(","));
                     csv.push('\n');
@@ -163,6 +167,7 @@ fn real_main() -> Result<ExitCode> {
                 let ts = dir.join("timeseries.csv");
                 std::fs::write(&ts, csv).with_context(|| format!("writing {}", ts.display()))?;
                 println!("time series: {}", ts.display());
+                write_plots(&problem.spec.plots, &columns, &rows, &dir);
             }
             Ok(if report.status == "converged" {
                 ExitCode::SUCCESS
@@ -298,6 +303,50 @@ fn real_main() -> Result<ExitCode> {
 }
 
 /// A vector for the summary: whole when short, else its ends.
+/// Draws the file's plots from the time series; a plot that cannot be drawn is reported and
+/// skipped (the run's results are already written).
+fn write_plots(
+    plots: &[solstice_engine::spec::PlotSpec],
+    columns: &[String],
+    rows: &[Vec<f64>],
+    dir: &std::path::Path,
+) {
+    let column = |name: &str| -> Option<Vec<f64>> {
+        let k = columns.iter().position(|c| c == name)?;
+        Some(rows.iter().map(|r| r[k]).collect())
+    };
+    for p in plots {
+        let path = dir.join(&p.file);
+        let Some(x) = column(&p.x) else {
+            eprintln!("plot {}: no column `{}` in the time series", p.file, p.x);
+            continue;
+        };
+        let ys: Vec<(String, Vec<f64>)> =
+            p.y.iter()
+                .filter_map(|n| column(n).map(|v| (n.clone(), v)))
+                .collect();
+        let joined = p.y.join(", ");
+        let figure = plot::Figure {
+            title: if p.title.is_empty() {
+                &p.file
+            } else {
+                &p.title
+            },
+            x_label: p.x_label.as_deref().unwrap_or(&p.x),
+            y_label: p.y_label.as_deref().unwrap_or(&joined),
+            series: ys
+                .iter()
+                .map(|(label, y)| plot::Series { label, x: &x, y })
+                .collect(),
+            equal_aspect: p.equal_aspect,
+        };
+        match plot::render_png(&path, &figure) {
+            Ok(()) => println!("plot: {}", path.display()),
+            Err(e) => eprintln!("plot {}: {e}", p.file),
+        }
+    }
+}
+
 fn brief(v: &[f64]) -> String {
     if v.len() <= 6 {
         format!("{v:?}")

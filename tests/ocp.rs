@@ -37,7 +37,7 @@ fn the_time_series_has_one_row_per_node() {
     let mut p = common::load("ocp/brachistochrone.yaml", &[]).unwrap();
     let r = p.run(&Default::default());
     assert_eq!(r.status, "converged");
-    let (cols, rows) = p.timeseries().unwrap();
+    let (cols, rows) = p.timeseries().map(|t| (t.columns, t.rows)).unwrap();
     assert_eq!(cols, vec!["time", "x", "y", "v", "theta"]);
     assert_eq!(rows.len(), 31);
     // the boundary conditions hold at the ends
@@ -108,7 +108,7 @@ fn a_floor_and_a_rate_penalty_shape_the_brachistochrone() {
     let mut p = common::load("ocp/brachistochrone_wall.yaml", &[]).unwrap();
     let r = p.run(&Default::default());
     assert_eq!(r.status, "converged", "{}", r.message);
-    let (cols, rows) = p.timeseries().unwrap();
+    let (cols, rows) = p.timeseries().map(|t| (t.columns, t.rows)).unwrap();
     let (iy, it) = (
         cols.iter().position(|c| c == "y").unwrap(),
         cols.iter().position(|c| c == "time").unwrap(),

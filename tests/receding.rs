@@ -20,12 +20,12 @@ fn receding_horizon_matches_the_all_at_once_solution() {
         r.metrics["max_defect"]
     );
     assert_eq!(r.metrics["horizons"].as_array().unwrap().len(), 16);
-    let (_, rows_rh) = rh.timeseries().unwrap();
+    let (_, rows_rh) = rh.timeseries().map(|t| (t.columns, t.rows)).unwrap();
 
     let mut all = common::load("ocp/regulator.yaml", &["driver={type: monolithic}"]).unwrap();
     let a = all.run(&Default::default());
     assert_eq!(a.status, "converged", "{}", a.message);
-    let (_, rows_all) = all.timeseries().unwrap();
+    let (_, rows_all) = all.timeseries().map(|t| (t.columns, t.rows)).unwrap();
     assert_eq!(rows_rh.len(), rows_all.len());
 
     // Each 5 s horizon ends free, so its solution is cosh(H − τ)/cosh(H) times its initial
@@ -71,8 +71,8 @@ fn held_controls_are_warm_started_and_stitched_by_segment() {
     .unwrap();
     let a = all.run(&Default::default());
     assert_eq!(a.status, "converged");
-    let (_, p) = rh.timeseries().unwrap();
-    let (_, q) = all.timeseries().unwrap();
+    let (_, p) = rh.timeseries().map(|t| (t.columns, t.rows)).unwrap();
+    let (_, q) = all.timeseries().map(|t| (t.columns, t.rows)).unwrap();
     let worst = p
         .iter()
         .zip(&q)
@@ -96,7 +96,7 @@ fn multipliers_warm_start_the_next_horizon() {
         let r = p.run(&Default::default());
         assert_eq!(r.status, "converged", "{w}: {}", r.message);
         assert!(r.metrics["max_defect"].as_f64().unwrap() < 1e-8);
-        let (_, rows) = p.timeseries().unwrap();
+        let (_, rows) = p.timeseries().map(|t| (t.columns, t.rows)).unwrap();
         assert_eq!(
             rows[0][2], rows[1][2],
             "{w}: u at t = 0 takes the next node's value"

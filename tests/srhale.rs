@@ -44,7 +44,7 @@ fn solar_day_writes_the_sun_and_flux_columns() {
     let mut p = common::load("srhale/solar_day.yaml", &[]).unwrap();
     let r = p.run(&Default::default());
     assert_eq!(r.status, "converged", "{}", r.message);
-    let (cols, rows) = p.timeseries().unwrap();
+    let (cols, rows) = p.timeseries().map(|t| (t.columns, t.rows)).unwrap();
     assert_eq!(rows.len(), 1441);
     let col = |name: &str| cols.iter().position(|c| c == name).unwrap();
     let (t, z, a, q) = (
@@ -87,4 +87,157 @@ fn a_bad_site_or_a_time_outside_the_sun_table_is_a_clear_error() {
     assert!(r.message.contains("outside the sun table"), "{}", r.message);
     // a vectorized input is summarized, not printed whole
     assert!(r.message.contains("(1441 values)"), "{}", r.message);
+}
+
+/// Issue #5's orbit day: the steady orbit flown 24 h from sunrise under the mode logic.
+mod orbit_day {
+    use super::common;
+    use solstice_components::solar::{spa, PositionOptions};
+    use solstice_engine::driver::Report;
+    use std::sync::OnceLock;
+
+    fn report() -> &'static Report {
+        static R: OnceLock<Report> = OnceLock::new();
+        R.get_or_init(|| common::run("srhale/orbit_day.yaml", &[]))
+    }
+
+    fn column(r: &Report, name: &str) -> Vec<f64> {
+        let ts = r
+            .timeseries
+            .as_ref()
+            .expect("a simulation has a time series");
+        let k = ts.columns.iter().position(|c| c == name).expect(name);
+        ts.rows.iter().map(|row| row[k]).collect()
+    }
+
+    #[test]
+    fn flies_the_day_in_the_papers_modes() {
+        let r = report();
+        assert_eq!(r.status, "converged", "{}", r.message);
+        let names: Vec<&str> = r.metrics["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| m["name"].as_str().unwrap())
+            .collect();
+        assert_eq!(
+            names,
+            ["charge", "climb", "descent", "glide", "night", "charge"]
+        );
+        let hours = &r.metrics["mode_hours"];
+        let total: f64 = ["charge", "climb", "cruise", "descent", "glide", "night"]
+            .iter()
+            .map(|m| hours[m].as_f64().unwrap())
+            .sum();
+        assert!((total - 24.0).abs() < 1e-9, "{total} h");
+        // the night orbit is more than 40 % of the day, as in the paper
+        assert!(hours["night"].as_f64().unwrap() > 0.4 * 24.0);
+        // the climb uses the surplus only: the battery stays full and the altitude rises
+        let (h, soc) = (column(r, "h"), column(r, "soc"));
+        let top = h.iter().cloned().fold(f64::MIN, f64::max);
+        assert!(top > 19_000.0 && top < 27_432.0, "top {top}");
+        let k = h.iter().position(|&v| v == top).unwrap();
+        assert!((soc[k] - 1.0).abs() < 1e-6, "soc {}", soc[k]);
+        // the circle is held all day
+        for d in column(r, "distance") {
+            assert!((d - 3000.0).abs() < 15.0, "distance {d}");
+        }
+    }
+
+    /// The night orbit draws what the steady-orbit optimization (sqp, a different solver over
+    /// the same components) found to be the minimum power: 4058 W, to 0.1 %.
+    #[test]
+    fn the_night_orbit_draws_the_steady_orbits_power() {
+        let r = report();
+        let so = common::run("srhale/steady_orbit.yaml", &[]);
+        let steady = so.objective.unwrap().value;
+        let (p_battery, p_solar) = (column(r, "P_battery"), column(r, "P_solar"));
+        let night: Vec<f64> = p_battery
+            .iter()
+            .zip(&p_solar)
+            .filter(|(_, s)| **s == 0.0)
+            .map(|(b, _)| *b)
+            .collect();
+        assert!(night.len() > 3000);
+        for p in night {
+            assert!(
+                (p - steady).abs() < 1e-3 * steady,
+                "{p} W against {steady} W"
+            );
+        }
+    }
+
+    /// Sunrise and sunset as located events, against NREL SPA root-found directly (geometric
+    /// zenith 90° at the site and height of the file) to 5 s.
+    #[test]
+    fn sunrise_and_sunset_match_spa() {
+        let r = report();
+        let options = PositionOptions {
+            latitude: 35.0,
+            longitude: -106.6,
+            height: 18288.0,
+            ..Default::default()
+        };
+        let zenith = |t: f64| spa(&options, t).unwrap().0 - 90.0;
+        let root = |mut a: f64, mut b: f64| {
+            for _ in 0..60 {
+                let m = 0.5 * (a + b);
+                if zenith(a) * zenith(m) <= 0.0 {
+                    b = m;
+                } else {
+                    a = m;
+                }
+            }
+            0.5 * (a + b)
+        };
+        let sunset = root(12.0 * 3600.0, 20.0 * 3600.0);
+        let sunrise = root(28.0 * 3600.0, 34.0 * 3600.0);
+        let events = &r.metrics["events"];
+        let got_set = events["sunset"][0].as_f64().unwrap();
+        let got_rise = events["sunrise"][0].as_f64().unwrap();
+        assert!((got_set - sunset).abs() < 5.0, "{got_set} against {sunset}");
+        assert!(
+            (got_rise - sunrise).abs() < 5.0,
+            "{got_rise} against {sunrise}"
+        );
+    }
+
+    /// The day's captured solar energy agrees with solar_day.yaml's level-flight figure at 20 km
+    /// to 2 % (the orbit banks 2.4° and flies 1.7 km lower), and the end-of-day energy is the
+    /// start plus the captured energy minus what was drawn and spilled.
+    #[test]
+    fn the_energy_books_balance() {
+        let r = report();
+        let f = &r.metrics["final"];
+        let captured = f["captured_kwh"].as_f64().unwrap();
+        assert!((captured - 69.70).abs() < 0.02 * 69.70, "{captured} kWh");
+        let (t, p_total, p_prop) = (
+            column(r, "time"),
+            column(r, "P_total"),
+            column(r, "P_propulsion"),
+        );
+        // trapezoidal sums of the drawn and spilled power (the rates are smooth but for kinks
+        // at the mode changes, so this is good to a few 0.1 %)
+        let integral = |p: &[f64]| -> f64 {
+            (1..t.len())
+                .map(|k| 0.5 * (p[k] + p[k - 1]) * (t[k] - t[k - 1]))
+                .sum::<f64>()
+                / 3.6e6
+        };
+        let drawn = integral(&p_prop) + 250.0 * 24.0 / 1000.0;
+        let spilled = integral(&p_total);
+        let start = 7.5;
+        let end = f["E_batt_kwh"].as_f64().unwrap();
+        let balance = start + captured - drawn - spilled;
+        assert!((end - balance).abs() < 0.2, "{end} against {balance}");
+    }
+
+    /// RK4 at 15 s is converged: four substeps change the end-of-day energy by under 1 Wh.
+    #[test]
+    fn the_15_s_step_is_converged() {
+        let fine = common::run("srhale/orbit_day.yaml", &["driver.substeps=4"]);
+        let a = report().metrics["final"]["E_batt_kwh"].as_f64().unwrap();
+        let b = fine.metrics["final"]["E_batt_kwh"].as_f64().unwrap();
+        assert!((a - b).abs() < 1e-3, "{a} against {b}");
+    }
 }

@@ -56,29 +56,33 @@ impl EvalError {
     }
 }
 
+/// A vector in a message: in full when short, else its ends and its size (a vectorized input
+/// has thousands of values), or one value when all are equal.
+pub fn brief_values(v: &[f64]) -> String {
+    match v.len() {
+        0 => "[]".into(),
+        1 => format!("{}", v[0]),
+        2..=6 => format!("{v:?}"),
+        n if v.iter().all(|x| x.to_bits() == v[0].to_bits()) => {
+            format!("{} (all {n} values)", v[0])
+        }
+        n => format!(
+            "[{}, {}, {}, …, {}] ({n} values)",
+            v[0],
+            v[1],
+            v[2],
+            v[n - 1]
+        ),
+    }
+}
+
 fn format_inputs(inputs: &[(String, Vec<f64>)]) -> String {
     if inputs.is_empty() {
         return String::new();
     }
     let parts: Vec<String> = inputs
         .iter()
-        .map(|(n, v)| {
-            if v.len() == 1 {
-                format!("{n} = {}", v[0])
-            } else if v.len() <= 6 {
-                format!("{n} = {v:?}")
-            } else {
-                // a vectorized input: its ends and its size, not a thousand numbers
-                format!(
-                    "{n} = [{}, {}, {}, …, {}] ({} values)",
-                    v[0],
-                    v[1],
-                    v[2],
-                    v[v.len() - 1],
-                    v.len()
-                )
-            }
-        })
+        .map(|(n, v)| format!("{n} = {}", brief_values(v)))
         .collect();
     format!(" (inputs: {})", parts.join(", "))
 }

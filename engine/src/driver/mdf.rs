@@ -361,6 +361,7 @@ pub(super) fn base_report(
         metrics: json!({}),
         warnings: Vec::new(),
         duals: None,
+        timeseries: None,
     }
 }
 

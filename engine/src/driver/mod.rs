@@ -11,6 +11,7 @@ mod mdf;
 mod monolithic;
 mod receding;
 mod report;
+mod simulate;
 mod solve;
 mod targets;
 
@@ -18,7 +19,8 @@ pub use atc::AtcPlan;
 pub use gauss_seidel::Subproblem;
 pub use mdf::MdfProblem;
 pub use monolithic::MonolithicProblem;
-pub use report::{ConstraintReport, Counts, NamedDuals, ObjectiveReport, Report};
+pub use report::{ConstraintReport, Counts, NamedDuals, ObjectiveReport, Report, TimeSeries};
+pub use simulate::SimulationPlan;
 pub use targets::{ConstraintTarget, DesignTarget, ObjectiveTarget, Targets};
 
 use crate::error::SetupError;
@@ -50,6 +52,8 @@ pub struct Problem {
     pub subproblems: Vec<Subproblem>,
     /// The file's ATC hierarchy with each element's analysis built (for `atc`).
     pub atc: Option<AtcPlan>,
+    /// The file's simulation (its point model and modes), for `simulate`.
+    pub simulation: Option<SimulationPlan>,
 }
 
 /// Options of a run.
@@ -115,6 +119,11 @@ impl Problem {
             Some(_) => Some(AtcPlan::resolve(&spec, registry, &source)?),
             None => None,
         };
+        check_plots(&spec, phase.as_ref(), &source)?;
+        let simulation = match &original.simulation {
+            Some(_) => Some(SimulationPlan::resolve(&original, registry, &source)?),
+            None => None,
+        };
         let mut model = model;
         // the model starts at the design variables' initial values, so an analysis or a partials
         // check runs where the optimizers will start
@@ -135,11 +144,12 @@ impl Problem {
             initial_duals: None,
             subproblems,
             atc,
+            simulation,
         })
     }
 
     /// The time series of a phase problem: a header and one row per node.
-    pub fn timeseries(&self) -> Option<(Vec<String>, Vec<Vec<f64>>)> {
+    pub fn timeseries(&self) -> Option<TimeSeries> {
         let layout = self.phase.as_ref()?;
         let core = &self.model.core;
         let mut columns = layout.columns.clone();
@@ -154,7 +164,7 @@ impl Problem {
         let rows = (0..layout.nodes)
             .map(|k| series.iter().map(|s| s[k]).collect())
             .collect();
-        Some((columns, rows))
+        Some(TimeSeries { columns, rows })
     }
 
     /// Runs the driver the spec names.
@@ -170,6 +180,7 @@ impl Problem {
             DriverSpec::RecedingHorizon(rh) => receding::run(self, &rh, options),
             DriverSpec::GaussSeidel(gs) => gauss_seidel::run(self, &gs, options),
             DriverSpec::Atc(a) => atc::run(self, &a, options),
+            DriverSpec::Simulate(s) => simulate::run(self, &s, options),
         };
         report.wall_time_s = start.elapsed().as_secs_f64();
         report.warnings = self.model.warnings.clone();
@@ -190,4 +201,65 @@ impl Problem {
             .map(|(k, s)| (s.name.clone(), self.model.core.source_values(k).to_vec()))
             .collect()
     }
+}
+
+/// Checks that every plot draws columns the time series will have.
+fn check_plots(
+    spec: &ProblemSpec,
+    layout: Option<&crate::phase::PhaseLayout>,
+    map: &SourceMap,
+) -> Result<(), SetupError> {
+    if spec.plots.is_empty() {
+        return Ok(());
+    }
+    let Some(layout) = layout else {
+        return Err(SetupError::Invalid {
+            location: map.locate("plots"),
+            component: None,
+            message: "plots draw a time series, and only a problem with a `phase` has one".into(),
+        });
+    };
+    let mut columns: Vec<&str> = layout.columns.iter().map(String::as_str).collect();
+    columns.extend(spec.outputs.iter().map(String::as_str));
+    if matches!(spec.driver, DriverSpec::Simulate(_)) {
+        columns.push("mode");
+    }
+    for (i, plot) in spec.plots.iter().enumerate() {
+        let here = format!("plots[{i}]");
+        if !plot.file.ends_with(".png") || plot.file.contains('/') {
+            return Err(SetupError::Invalid {
+                location: map.locate(&format!("{here}.file")),
+                component: None,
+                message: format!(
+                    "`{}`: a plot is a PNG file name in the output folder (`name.png`)",
+                    plot.file
+                ),
+            });
+        }
+        if plot.y.is_empty() {
+            return Err(SetupError::Invalid {
+                location: map.locate(&format!("{here}.y")),
+                component: None,
+                message: "a plot needs at least one column in `y`".into(),
+            });
+        }
+        let named = std::iter::once((format!("{here}.x"), &plot.x)).chain(
+            plot.y
+                .iter()
+                .enumerate()
+                .map(|(j, y)| (format!("{here}.y[{j}]"), y)),
+        );
+        for (path, name) in named {
+            if !columns.contains(&name.as_str()) {
+                return Err(SetupError::Unknown {
+                    location: map.locate(&path),
+                    what: "time-series column (time, a state, a control, or a name in `outputs`)"
+                        .into(),
+                    name: name.clone(),
+                    suggestions: crate::error::suggest(name, columns.iter().copied()),
+                });
+            }
+        }
+    }
+    Ok(())
 }

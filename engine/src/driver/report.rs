@@ -73,6 +73,19 @@ pub struct Report {
     /// a receding horizon warm-starts the next NLP from them).
     #[serde(skip)]
     pub duals: Option<NamedDuals>,
+    /// The time series, when the driver made its own (a simulation); otherwise the CLI reads
+    /// the phase's grid (not written to `report.json`: it goes to `timeseries.csv`).
+    #[serde(skip)]
+    pub timeseries: Option<TimeSeries>,
+}
+
+/// A table over time: named columns, one row per node.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TimeSeries {
+    /// Column names.
+    pub columns: Vec<String>,
+    /// Rows, each with one value per column.
+    pub rows: Vec<Vec<f64>>,
 }
 
 /// Multipliers of a solve by design-variable and constraint name, so that a related problem

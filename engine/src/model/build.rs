@@ -416,10 +416,10 @@ pub fn build_model(
         .map(|s| {
             let src = &core.sources[s];
             format!(
-                "input `{}` (read by `{}`) is not connected and keeps its default {:?}",
+                "input `{}` (read by `{}`) is not connected and keeps its default {}",
                 src.name,
                 src.aliases.join("`, `"),
-                core.source_values(s)
+                crate::error::brief_values(core.source_values(s))
             )
         })
         .collect();

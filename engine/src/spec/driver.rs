@@ -37,6 +37,61 @@ pub enum DriverSpec {
     /// NLP with augmented-Lagrangian penalties on its inconsistencies (alternating directions),
     /// and an outer loop updates the multipliers and grows the weights (Tosserams et al. 2006).
     Atc(AtcDriverSpec),
+    /// The phase flown forward in time by the file's `simulation` mode logic: at every instant
+    /// the active mode's equations fix the free controls, and the states are integrated.
+    Simulate(SimulateDriverSpec),
+}
+
+/// Settings of the `simulate` driver.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SimulateDriverSpec {
+    /// The integration scheme between nodes.
+    #[serde(default)]
+    pub integrator: Integrator,
+    /// Integration steps between consecutive nodes of the phase's grid.
+    #[serde(default = "default_substeps")]
+    pub substeps: usize,
+    /// Newton tolerance on a mode's equations, relative to each equation's Jacobian row.
+    #[serde(default = "default_mode_tolerance")]
+    pub tolerance: f64,
+    /// Newton iterations per solve at most.
+    #[serde(default = "default_mode_iterations")]
+    pub max_iterations: usize,
+}
+
+impl Default for SimulateDriverSpec {
+    fn default() -> Self {
+        Self {
+            integrator: Integrator::default(),
+            substeps: default_substeps(),
+            tolerance: default_mode_tolerance(),
+            max_iterations: default_mode_iterations(),
+        }
+    }
+}
+
+/// A fixed-step integrator.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Integrator {
+    /// Classical fourth-order Runge–Kutta, the mode's equations solved at every stage.
+    #[default]
+    Rk4,
+    /// Forward Euler.
+    Euler,
+}
+
+fn default_substeps() -> usize {
+    1
+}
+
+fn default_mode_tolerance() -> f64 {
+    1e-10
+}
+
+fn default_mode_iterations() -> usize {
+    30
 }
 
 /// Settings of the `atc` driver.
@@ -234,6 +289,7 @@ impl DriverSpec {
             DriverSpec::RecedingHorizon(_) => "receding_horizon",
             DriverSpec::GaussSeidel(_) => "gauss_seidel",
             DriverSpec::Atc(_) => "atc",
+            DriverSpec::Simulate(_) => "simulate",
         }
     }
 }

@@ -7,18 +7,21 @@ mod coupling;
 mod decomposition;
 mod driver;
 mod phase;
+mod simulation;
 mod values;
 
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
 pub use decomposition::{AtcElementSpec, AtcSpec, SubproblemSpec};
 pub use driver::{
     AtcDriverSpec, DriverSpec, ExplicitOutputs, GaussSeidelDriverSpec, HorizonWarmStart,
-    MonolithicStart, OptimizerSpec, RecedingHorizonSpec, TotalsMode,
+    Integrator, MonolithicStart, OptimizerSpec, RecedingHorizonSpec, SimulateDriverSpec,
+    TotalsMode,
 };
 pub use phase::{
     guess_values, ControlSpec, DurationSpec, Guess, ParameterSpec, PhaseObjective, PhaseSpec,
     StateSpec, TranscriptionSpec,
 };
+pub use simulation::{ModeSpec, PlotSpec, SimulationSpec, TransitionSpec};
 pub use values::{ValueSpec, Values};
 
 use indexmap::IndexMap;
@@ -73,6 +76,12 @@ pub struct ProblemSpec {
     /// The ATC hierarchy, for the `atc` driver (ignored by the others).
     #[serde(default)]
     pub atc: Option<AtcSpec>,
+    /// The mode logic of a phase flown forward in time (for the `simulate` driver).
+    #[serde(default)]
+    pub simulation: Option<SimulationSpec>,
+    /// PNG figures drawn from the time series after a run.
+    #[serde(default)]
+    pub plots: Vec<PlotSpec>,
     /// Facts about the problem for tests and reports (published optimum, source).
     #[serde(default)]
     pub metadata: Metadata,

@@ -1,0 +1,82 @@
+//! A phase flown forward in time by a mode logic (a state machine), for the `simulate` driver,
+//! and the plots a run draws from its time series.
+//!
+//! Each mode fixes some of the phase's controls (`hold`) and names as many equations
+//! (`solve`: a variable and the value it must take) as there are controls left; at every instant
+//! the engine solves those equations for the free controls, as OpenMDAO's balance components or a
+//! trim routine do, and the states move by their rates. A mode's `transitions` say when the next
+//! mode takes over: at the instant a condition becomes true, located within the step.
+
+use indexmap::IndexMap;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// The mode logic of a simulation.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSpec {
+    /// The mode the phase starts in.
+    pub initial_mode: String,
+    /// The modes, by name.
+    pub modes: IndexMap<String, ModeSpec>,
+    /// Instants to record, by name: each a condition (`"zenith <= pi/2"`) whose becoming true is
+    /// an event (sunrise, say). Every crossing is reported.
+    #[serde(default)]
+    pub events: IndexMap<String, String>,
+}
+
+/// One mode: what it fixes, what it solves, and when it ends.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ModeSpec {
+    /// Controls held at given values, by name.
+    #[serde(default)]
+    pub hold: IndexMap<String, f64>,
+    /// Equations that determine the other controls: each variable (usually an output) and the
+    /// value it must take. There must be exactly one per control not held.
+    #[serde(default)]
+    pub solve: IndexMap<String, f64>,
+    /// Where the mode goes next; the first condition to become true wins.
+    #[serde(default)]
+    pub transitions: Vec<TransitionSpec>,
+}
+
+/// A change of mode, or the end of the run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TransitionSpec {
+    /// A comparison of two formulas over the model's variables and `time`, with `>=` or `<=`
+    /// (e.g. `"soc >= 1"`); the transition fires when it becomes true.
+    pub when: String,
+    /// The next mode.
+    #[serde(default)]
+    pub to: Option<String>,
+    /// Instead of a next mode, end the run with this reason (e.g. `"battery depleted"`).
+    #[serde(default)]
+    pub stop: Option<String>,
+}
+
+/// One PNG figure drawn from the run's time series (`DIR/<file>`).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PlotSpec {
+    /// File name, e.g. `altitude.png`.
+    pub file: String,
+    /// Title.
+    #[serde(default)]
+    pub title: String,
+    /// The time-series column on the horizontal axis (`time`, a state, a control, or an output
+    /// listed in `outputs`).
+    pub x: String,
+    /// The columns drawn against it, one curve each.
+    pub y: Vec<String>,
+    /// Horizontal axis label (default: the column's name).
+    #[serde(default)]
+    pub x_label: Option<String>,
+    /// Vertical axis label (default: the columns' names).
+    #[serde(default)]
+    pub y_label: Option<String>,
+    /// Same scale on both axes (a ground track).
+    #[serde(default)]
+    pub equal_aspect: bool,
+}
