@@ -210,16 +210,17 @@ fn real_main() -> Result<ExitCode> {
             }
             let checks = check_partials(&mut problem.model.core, step, tolerance);
             println!(
-                "{:<20} {:<22} {:>6} {:>12} {:>12}  result",
-                "component", "type", "passes", "max abs", "max rel"
+                "{:<20} {:<22} {:>6} {:>13} {:>12} {:>12}  result",
+                "component", "type", "passes", "columns", "max abs", "max rel"
             );
             let mut ok = true;
             for c in &checks {
                 println!(
-                    "{:<20} {:<22} {:>6} {:>12.3e} {:>12.3e}  {}",
+                    "{:<20} {:<22} {:>6} {:>13} {:>12.3e} {:>12.3e}  {}",
                     c.component,
                     c.kind,
                     c.dual_passes,
+                    format!("{}/{}", c.columns_checked.0, c.columns_checked.1),
                     c.max_abs_error,
                     c.max_rel_error,
                     if c.passed { "ok" } else { "FAIL" }

@@ -5,6 +5,12 @@
 //! sparsity omits is reported too, since a wrong declaration is the commonest partials bug. The
 //! difference's own rounding error (a few ulps of the values differenced, over the step) is taken
 //! off before the comparison, so large-magnitude outputs do not fail on noise.
+//!
+//! A component vectorized over thousands of nodes would need a component evaluation per element
+//! and a dense matrix of every output against every input. Instead, each variable of more than
+//! [`COLUMNS_PER_VARIABLE`] elements is checked at that many evenly spaced elements (the first
+//! and last among them). Each checked column is still compared against every output row, so an
+//! undeclared coupling between nodes is still found in the columns checked.
 
 use crate::component::Kind;
 use crate::model::ModelCore;
@@ -25,6 +31,8 @@ pub struct PartialsCheck {
     pub worst: Option<(String, String, f64, f64)>,
     /// Entries FD finds nonzero (above tolerance) outside the declared pattern.
     pub undeclared: Vec<(String, String, f64)>,
+    /// Columns (input or state elements) differenced, of all there are.
+    pub columns_checked: (usize, usize),
     /// Dual passes one linearization takes.
     pub dual_passes: usize,
     /// Within tolerance and no undeclared entries.
@@ -44,6 +52,28 @@ fn var_at(vars: &[crate::component::Variable], k: usize) -> String {
     format!("#{k}")
 }
 
+/// Elements checked per variable at most (evenly spaced, ends included).
+pub const COLUMNS_PER_VARIABLE: usize = 16;
+
+/// The columns to difference: all of a small variable, a spread of a large one.
+fn sampled_columns(vars: &[crate::component::Variable], base: usize) -> Vec<usize> {
+    let mut out = Vec::new();
+    for v in vars {
+        let n = v.size();
+        if n <= COLUMNS_PER_VARIABLE {
+            out.extend((0..n).map(|k| base + v.offset + k));
+        } else {
+            let last = COLUMNS_PER_VARIABLE - 1;
+            let mut picks: Vec<usize> = (0..COLUMNS_PER_VARIABLE)
+                .map(|k| k * (n - 1) / last)
+                .collect();
+            picks.dedup();
+            out.extend(picks.into_iter().map(|k| base + v.offset + k));
+        }
+    }
+    out
+}
+
 /// Checks every component at the core's current values with FD step `h` (relative to
 /// max(|x|, 1)) against tolerance `tol` (on the relative error).
 pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsCheck> {
@@ -59,7 +89,6 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
         let n_in = x0.len();
         let m = y0.len();
         let ncols = n_in + if implicit { m } else { 0 };
-        let mut ad = vec![0.0; m * ncols];
         let mut partials = vec![0.0; d.pattern().nnz()];
         let mut check = PartialsCheck {
             component: slot.name.clone(),
@@ -68,10 +97,22 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
             max_rel_error: 0.0,
             worst: None,
             undeclared: Vec::new(),
+            columns_checked: (0, 0),
             dual_passes: d.dual_passes(),
             passed: true,
         };
-        let mut declared = vec![false; m * ncols];
+        let io = d.io().clone();
+        let mut columns = sampled_columns(io.inputs(), 0);
+        if implicit {
+            columns.extend(sampled_columns(io.outputs(), n_in));
+        }
+        check.columns_checked = (columns.len(), ncols);
+        // AD values and declared rows of the checked columns only
+        let mut slot_of = vec![usize::MAX; ncols];
+        for (k, &j) in columns.iter().enumerate() {
+            slot_of[j] = k;
+        }
+        let mut ad = vec![std::collections::HashMap::<usize, f64>::new(); columns.len()];
         if let Err(e) = d.linearize(&x0, &y0, &mut partials) {
             check.passed = false;
             check.worst = Some(("linearize failed".into(), e.message, f64::NAN, f64::NAN));
@@ -80,8 +121,10 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
         }
         let p = d.pattern().clone();
         for nz in 0..p.nnz() {
-            ad[p.rows[nz] * ncols + p.cols[nz]] += partials[nz];
-            declared[p.rows[nz] * ncols + p.cols[nz]] = true;
+            let k = slot_of[p.cols[nz]];
+            if k != usize::MAX {
+                *ad[k].entry(p.rows[nz]).or_insert(0.0) += partials[nz];
+            }
         }
         let eval = |d: &mut Box<dyn crate::component::Discipline>, x: &[f64], y: &[f64]| {
             let mut r = vec![0.0; m];
@@ -91,8 +134,7 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
                 d.solve(x, &mut r).map(|_| r)
             }
         };
-        let io = d.io().clone();
-        for j in 0..ncols {
+        for (k, &j) in columns.iter().enumerate() {
             let (mut xp, mut xm, mut yp, mut ym) = (x0.clone(), x0.clone(), y0.clone(), y0.clone());
             let base = if j < n_in { x0[j] } else { y0[j - n_in] };
             // relative to the value (a viscosity of 1e-5 Pa·s is not stepped by 1e-6), `h` at zero
@@ -110,7 +152,8 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
             };
             for i in 0..m {
                 let fd = (fp[i] - fm[i]) / (2.0 * step);
-                let a = ad[i * ncols + j];
+                let entry = ad[k].get(&i).copied();
+                let a = entry.unwrap_or(0.0);
                 // the rounding error of the difference itself: a few ulps of the values differenced
                 let noise = 4.0 * f64::EPSILON * fp[i].abs().max(fm[i].abs()) / (2.0 * step);
                 let abs = ((a - fd).abs() - noise).max(0.0);
@@ -121,7 +164,7 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
                     var_at(io.outputs(), j - n_in)
                 };
                 let of = var_at(io.outputs(), i);
-                if !declared[i * ncols + j] && fd.abs() > tol.max(1e-8) {
+                if entry.is_none() && fd.abs() > tol.max(1e-8) {
                     check.undeclared.push((of.clone(), wrt.clone(), fd));
                 }
                 check.max_abs_error = check.max_abs_error.max(abs);
