@@ -87,6 +87,13 @@ enum GraphFormat {
 }
 
 fn main() -> ExitCode {
+    // a closed pipe (`solstice run … | head`) ends the program quietly, as for other Unix tools,
+    // instead of making `println!` panic
+    #[cfg(unix)]
+    // SAFETY: restoring the default disposition of one signal before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     match real_main() {
         Ok(code) => code,
         Err(e) => {

@@ -57,6 +57,11 @@ pub fn register_all(registry: &mut Registry) {
         propulsion::ActuatorDisk::new,
     );
     registry.register_explicit(
+        "motor.dc_first_order",
+        "Drela's first-order DC motor and its controller: current, voltage, power, efficiency, R0 and masses",
+        propulsion::Motor::new,
+    );
+    registry.register_explicit(
         "solar.obliquity",
         "cosine between the sun and the wing's normal, smoothly clipped at zero",
         solar::Obliquity::new,

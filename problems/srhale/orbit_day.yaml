@@ -84,6 +84,9 @@ phase:
     P_battery: { guess: [4000.0], units: W }
   objective: { final: E_total }
 inputs:
+  # the columns above the aircraft, the clear-sky model's calibration on SMARTS (solar.clear_sky)
+  ozone_column: 0.25      # atm-cm
+  water_column: 0.0005    # cm of precipitable water
   mass: 425.0
   battery_mass: 125.0
   radius: 3000.0
