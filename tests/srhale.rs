@@ -241,3 +241,46 @@ mod orbit_day {
         assert!((a - b).abs() < 1e-3, "{a} against {b}");
     }
 }
+
+/// `solstice run` on the orbit day writes the report, the time series and the file's PNG plots
+/// (altitude, state of charge, total energy, ground track).
+#[test]
+fn orbit_day_writes_its_plots() {
+    let dir = std::env::temp_dir().join(format!("solstice-orbit-day-{}", std::process::id()));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_solstice"))
+        .args([
+            "run",
+            &common::problem_path("srhale/orbit_day.yaml"),
+            "--quiet",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for file in [
+        "altitude.png",
+        "state_of_charge.png",
+        "energy.png",
+        "ground_track.png",
+    ] {
+        let bytes = std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert!(
+            bytes.starts_with(b"\x89PNG\r\n\x1a\n") && bytes.len() > 10_000,
+            "{file}"
+        );
+    }
+    let csv = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    for column in ["time", "h", "soc", "E_total_kwh", "mode"] {
+        assert!(
+            header.split(',').any(|c| c == column),
+            "{column} in {header}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
