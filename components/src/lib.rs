@@ -57,6 +57,11 @@ pub fn register_all(registry: &mut Registry) {
         propulsion::ActuatorDisk::new,
     );
     registry.register_explicit(
+        "propulsion.blade_structure",
+        "propeller blade flap-wise bending moment and stress from the section loads, and the blades' mass",
+        propulsion::BladeStructure::new,
+    );
+    registry.register_explicit(
         "motor.dc_first_order",
         "Drela's first-order DC motor and its controller: current, voltage, power, efficiency, R0 and masses",
         propulsion::Motor::new,
