@@ -200,6 +200,11 @@ fn real_main() -> Result<ExitCode> {
                 t.constraints.len(),
                 t.objective.as_ref().map_or("none", |o| o.name.as_str())
             );
+            if let Some(sim) = &problem.simulation {
+                for line in sim.describe() {
+                    println!("{line}");
+                }
+            }
             Ok(ExitCode::SUCCESS)
         }
         Command::CheckPartials {

@@ -395,3 +395,52 @@ impl SimulationPlan {
         })
     }
 }
+
+impl SimulationPlan {
+    /// One line per mode: what it holds, what it solves for, and where it goes.
+    pub fn describe(&self) -> Vec<String> {
+        let mut lines = vec![format!(
+            "simulation: {} modes from `{}`",
+            self.modes.len(),
+            self.modes[self.initial_mode].name
+        )];
+        for m in &self.modes {
+            let held: Vec<String> = m
+                .held
+                .iter()
+                .map(|(k, v)| format!("{} = {v}", self.controls[*k].name))
+                .collect();
+            let free: Vec<&str> = m
+                .free
+                .iter()
+                .map(|&k| self.controls[k].name.as_str())
+                .collect();
+            let equations: Vec<String> = m
+                .equations
+                .iter()
+                .map(|(r, v)| format!("{} = {v}", r.name))
+                .collect();
+            let next: Vec<String> = m
+                .transitions
+                .iter()
+                .map(|t| match &t.target {
+                    Target::Mode(k) => format!("{} when {}", self.modes[*k].name, t.condition.text),
+                    Target::Stop(reason) => format!("stop ({reason}) when {}", t.condition.text),
+                })
+                .collect();
+            lines.push(format!(
+                "  mode {}: holds [{}]; solves [{}] for [{}]; then {}",
+                m.name,
+                held.join(", "),
+                equations.join(", "),
+                free.join(", "),
+                if next.is_empty() {
+                    "stays".to_string()
+                } else {
+                    next.join("; ")
+                }
+            ));
+        }
+        lines
+    }
+}
