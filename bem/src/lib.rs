@@ -1,0 +1,3 @@
+//! Scratch crate holding the blade-element momentum module [`bem`].
+
+pub mod bem;
