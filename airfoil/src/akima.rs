@@ -135,6 +135,23 @@ impl Akima {
             + d1 * (h * self.slope[i + 1]))
     }
 
+    /// Value at `x`, extrapolating the end cubics outside the knots (as CCBlade's tables do, so
+    /// a value just past ±180° does not fail).
+    pub fn eval_extrapolating<S: Scalar>(&self, x: S) -> S {
+        let i = locate(&self.x, x.re());
+        let h = self.x[i + 1] - self.x[i];
+        let [v0, d0, v1, d1] = hermite_basis((x - self.x[i]) / h);
+        v0 * self.y[i]
+            + d0 * (h * self.slope[i])
+            + v1 * self.y[i + 1]
+            + d1 * (h * self.slope[i + 1])
+    }
+
+    /// The knots.
+    pub fn knots(&self) -> &[f64] {
+        &self.x
+    }
+
     /// Node slopes.
     pub fn slopes(&self) -> &[f64] {
         &self.slope

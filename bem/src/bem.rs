@@ -48,13 +48,12 @@
 //! (returning the errors as the warnings).
 //!
 //! # Submodules
-//! [`akima`] (the spline), [`airfoil`] and [`airfoil_table`] (polars), [`inflow`] (velocity
+//! [`airfoil`] and [`airfoil_table`] (polars, splined by `solstice-airfoil`'s Akima), [`inflow`] (velocity
 //! transformations), [`mod@residual`] (the residual), [`brent`], [`mod@solve`] (bracketing and the
 //! implicit-function lift), [`integrate`] (thrust, torque and coefficients).
 
 pub mod airfoil;
 pub mod airfoil_table;
-pub mod akima;
 pub mod brent;
 pub mod inflow;
 pub mod integrate;
@@ -64,7 +63,6 @@ pub mod types;
 
 pub use airfoil::{Airfoil, LinearPolar};
 pub use airfoil_table::{AirfoilTable, AirfoilTableError, AngleUnit};
-pub use akima::Akima;
 pub use inflow::{SimpleInflow, WindTurbineInflow};
 pub use integrate::{
     helicopter_coefficients, propeller_coefficients, thrust_torque, turbine_coefficients,

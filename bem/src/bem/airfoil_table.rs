@@ -6,8 +6,9 @@
 //! are skipped. Angles are radians or degrees as the caller says ([`AngleUnit`]).
 
 use super::airfoil::Airfoil;
-use super::akima::{Akima, AkimaError};
 use super::BemScalar;
+use solstice_airfoil::akima::Akima;
+use solstice_airfoil::PolarError;
 use std::fmt;
 use std::path::Path;
 
@@ -38,7 +39,7 @@ pub enum AirfoilTableError {
         message: String,
     },
     /// The data do not make a spline (too few rows, non-increasing angles, ...).
-    Spline(AkimaError),
+    Spline(PolarError),
 }
 
 impl fmt::Display for AirfoilTableError {
@@ -53,8 +54,8 @@ impl fmt::Display for AirfoilTableError {
 
 impl std::error::Error for AirfoilTableError {}
 
-impl From<AkimaError> for AirfoilTableError {
-    fn from(e: AkimaError) -> Self {
+impl From<PolarError> for AirfoilTableError {
+    fn from(e: PolarError) -> Self {
         Self::Spline(e)
     }
 }
@@ -142,7 +143,10 @@ impl AirfoilTable {
 
 impl Airfoil for AirfoilTable {
     fn coefficients<S: BemScalar>(&self, alpha: S, _re: S, _mach: S) -> (S, S) {
-        (self.cl.eval(alpha), self.cd.eval(alpha))
+        (
+            self.cl.eval_extrapolating(alpha),
+            self.cd.eval_extrapolating(alpha),
+        )
     }
 }
 
