@@ -171,9 +171,13 @@ fn real_main() -> Result<ExitCode> {
                     csv.push_str(&cells.join(","));
                     csv.push('\n');
                 }
-                let ts = dir.join("timeseries.csv");
+                let ts = dir.join(if problem.phase.is_some() {
+                    "timeseries.csv"
+                } else {
+                    "table.csv"
+                });
                 std::fs::write(&ts, csv).with_context(|| format!("writing {}", ts.display()))?;
-                println!("time series: {}", ts.display());
+                println!("table: {}", ts.display());
                 write_plots(&problem.spec.plots, &columns, &rows, &dir);
             }
             Ok(if report.status == "converged" {

@@ -57,6 +57,11 @@ pub fn register_all(registry: &mut Registry) {
         propulsion::ActuatorDisk::new,
     );
     registry.register_explicit(
+        "propulsion.bem",
+        "propeller by blade-element momentum (CCBlade's method) on E212 XFOIL polars: thrust, torque, power, CT, CQ, CP, η, J, section loads",
+        propulsion::Bem::new,
+    );
+    registry.register_explicit(
         "propulsion.blade_structure",
         "propeller blade flap-wise bending moment and stress from the section loads, and the blades' mass",
         propulsion::BladeStructure::new,

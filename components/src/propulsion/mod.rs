@@ -1,9 +1,12 @@
 //! Propulsion: the propeller models and the motor that drives them.
 
 mod actuator_disk;
+mod bem;
 mod blade_structure;
 mod motor;
+mod polar_data;
 
 pub use actuator_disk::{ActuatorDisk, ActuatorDiskOptions};
+pub use bem::{Bem, BemOptions};
 pub use blade_structure::{BladeStructure, BladeStructureOptions};
 pub use motor::{Motor, MotorOptions};

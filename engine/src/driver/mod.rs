@@ -148,9 +148,13 @@ impl Problem {
         })
     }
 
-    /// The time series of a phase problem: a header and one row per node.
+    /// The time series of a phase problem: a header and one row per node. Without a phase, the
+    /// table of the requested `outputs` when they are vectors of one length (a sweep over the
+    /// nodes of multipoint components).
     pub fn timeseries(&self) -> Option<TimeSeries> {
-        let layout = self.phase.as_ref()?;
+        let Some(layout) = self.phase.as_ref() else {
+            return self.output_table();
+        };
         let core = &self.model.core;
         let mut columns = layout.columns.clone();
         columns.extend(self.spec.outputs.iter().cloned());
@@ -165,6 +169,32 @@ impl Problem {
             .map(|k| series.iter().map(|s| s[k]).collect())
             .collect();
         Some(TimeSeries { columns, rows })
+    }
+
+    /// The requested outputs as columns, when every one of them is a vector of one length.
+    fn output_table(&self) -> Option<TimeSeries> {
+        let core = &self.model.core;
+        let series: Vec<Vec<f64>> = self
+            .spec
+            .outputs
+            .iter()
+            .map(|c| {
+                core.resolve(c)
+                    .map(|r| core.values[core.global_range(&r)].to_vec())
+            })
+            .collect::<Result<_, _>>()
+            .ok()?;
+        let len = series.first()?.len();
+        if len < 2 || series.iter().any(|s| s.len() != len) {
+            return None;
+        }
+        let rows = (0..len)
+            .map(|k| series.iter().map(|s| s[k]).collect())
+            .collect();
+        Some(TimeSeries {
+            columns: self.spec.outputs.clone(),
+            rows,
+        })
     }
 
     /// Runs the driver the spec names.
@@ -212,14 +242,10 @@ fn check_plots(
     if spec.plots.is_empty() {
         return Ok(());
     }
-    let Some(layout) = layout else {
-        return Err(SetupError::Invalid {
-            location: map.locate("plots"),
-            component: None,
-            message: "plots draw a time series, and only a problem with a `phase` has one".into(),
-        });
-    };
-    let mut columns: Vec<&str> = layout.columns.iter().map(String::as_str).collect();
+    // a phase's time series, or the table of the requested outputs (a sweep)
+    let mut columns: Vec<&str> = layout
+        .map(|l| l.columns.iter().map(String::as_str).collect())
+        .unwrap_or_default();
     columns.extend(spec.outputs.iter().map(String::as_str));
     if matches!(spec.driver, DriverSpec::Simulate(_)) {
         columns.push("mode");

@@ -117,7 +117,8 @@ pub struct ComponentSpec {
     /// Variables to promote to the model level: names, or `"*"` for all.
     #[serde(default)]
     pub promotes: Vec<String>,
-    /// Time nodes the component is vectorized over (set by a phase; 1 outside one).
+    /// Nodes the component is vectorized over: a phase sets its time nodes; set it by hand for a
+    /// multipoint analysis (a sweep of operating points). 1 otherwise.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub nodes: Option<usize>,
     /// Where the component was written, when not at `components[i]` (a phase's components).

@@ -1,0 +1,487 @@
+//! `propulsion.bem`: a propeller by blade-element momentum theory (the CCBlade method, Ning
+//! 2014; `solstice-bem`), vectorized over operating points (the nodes). Its sections read
+//! Eppler 212 polars from XFOIL (`polar_data`), corrected for rotation and extrapolated to
+//! ±180°.
+//!
+//! Each node's inflow is the flight speed `V` at the propeller's angle to the flow `alpha` (the
+//! propeller sits in line with the wing, so the wing's angle of attack tilts it). The axial
+//! component `V cos α` drives the BEM; the in-plane component `V sin α` changes sign around the
+//! disk, so it averages out of the loads to first order and is left out (documented, not
+//! modelled). Reynolds and Mach numbers come from the node's density, viscosity and speed of
+//! sound.
+//!
+//! The rotational correction (Du–Selig lift, Eggers drag) is evaluated once, at the reference
+//! geometry in the options, and held while an optimizer moves the chords: the usual practice
+//! with AirfoilPrep-prepared polars. Derivatives pass through each section's converged inflow
+//! angle by the implicit function theorem (`solstice-bem`).
+
+use super::polar_data::{parse_rows, station_polar, E212};
+use crate::options::require_positive;
+use schemars::JsonSchema;
+use serde::Deserialize;
+use solstice_airfoil::{BladeStation, Polar};
+use solstice_bem::bem::{
+    propeller_coefficients, solve_rotor, thrust_torque, Airfoil, BemScalar, OperatingPoint,
+    Quadrature, Rotor, Section,
+};
+use solstice_engine::prelude::*;
+
+/// Options of `propulsion.bem`.
+#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct BemOptions {
+    /// Number of blades.
+    pub blades: usize,
+    /// Hub radius, m.
+    pub hub_radius: f64,
+    /// A polar CSV file (`re, alpha_deg, cl, cd` on a common grid) instead of the shipped
+    /// Eppler 212 table.
+    pub polar_file: Option<String>,
+    /// Correct the polars for rotation (Du–Selig, Eggers) at the reference geometry.
+    pub rotational_correction: bool,
+    /// Extrapolate the polars to ±180° (Viterna); off for a table that already spans it.
+    pub extrapolate: bool,
+    /// Reference station radii for the correction, m (one per section; the number of sections).
+    pub reference_r: Vec<f64>,
+    /// Reference chords for the correction, m.
+    pub reference_chord: Vec<f64>,
+    /// Reference tip radius for the correction, m.
+    pub reference_tip: f64,
+    /// Reference tip-speed ratio `ΩR/V` for the correction.
+    pub reference_tsr: f64,
+    /// Blade aspect ratio for Viterna's `CDmax = 1.11 + 0.018 AR`.
+    pub aspect_ratio: f64,
+}
+
+impl Default for BemOptions {
+    fn default() -> Self {
+        // the paper's Table 4 blade; stations at the centres of nine equal panels
+        Self {
+            blades: 2,
+            hub_radius: 0.1556,
+            polar_file: None,
+            rotational_correction: true,
+            extrapolate: true,
+            reference_r: vec![
+                0.2000, 0.2889, 0.3778, 0.4666, 0.5555, 0.6444, 0.7333, 0.8221, 0.9110,
+            ],
+            reference_chord: vec![
+                0.0390, 0.2121, 0.2511, 0.2771, 0.2617, 0.2288, 0.1862, 0.0985, 0.0870,
+            ],
+            reference_tip: 0.9555,
+            reference_tsr: 3.5,
+            aspect_ratio: 4.1,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Handles {
+    v: Input,
+    omega: Input,
+    rho: Input,
+    mu: Input,
+    asound: Input,
+    alpha: Input,
+    r: Input,
+    chord: Input,
+    twist: Input,
+    tip: Input,
+    thrust: Output,
+    torque: Output,
+    power: Output,
+    ct: Output,
+    cq: Output,
+    cp: Output,
+    eta: Output,
+    j: Output,
+    np: Output,
+    tp: Output,
+}
+
+/// One station's polar as the BEM's airfoil; a polar that cannot be evaluated (Re ≤ 0) gives
+/// NaN, which the BEM reports as a failed section.
+struct StationAirfoil<'a>(&'a Polar);
+
+impl Airfoil for StationAirfoil<'_> {
+    fn coefficients<S: BemScalar>(&self, alpha: S, re: S, _mach: S) -> (S, S) {
+        self.0
+            .coefficients(alpha, re)
+            .unwrap_or((S::from(f64::NAN), S::from(f64::NAN)))
+    }
+}
+
+/// The propeller.
+#[derive(Clone, Debug)]
+pub struct Bem {
+    options: BemOptions,
+    polars: Vec<Polar>,
+    handles: Option<Handles>,
+}
+
+impl Bem {
+    /// The propeller with these options (reads and prepares the polars).
+    pub fn new(options: BemOptions) -> Result<Self, String> {
+        require_positive(&[
+            ("hub_radius", options.hub_radius),
+            ("reference_tip", options.reference_tip),
+            ("reference_tsr", options.reference_tsr),
+            ("aspect_ratio", options.aspect_ratio),
+        ])?;
+        let m = options.reference_r.len();
+        if m < 2 || options.reference_chord.len() != m || options.blades == 0 {
+            return Err(format!(
+                "need at least 2 sections with one reference chord each and a blade, found {m} radii, {} chords, {} blades",
+                options.reference_chord.len(),
+                options.blades
+            ));
+        }
+        let text = match &options.polar_file {
+            Some(path) => {
+                std::fs::read_to_string(path).map_err(|e| format!("polar_file `{path}`: {e}"))?
+            }
+            None => E212.to_string(),
+        };
+        let rows = parse_rows(&text)?;
+        let polars = (0..m)
+            .map(|k| {
+                let station = options.rotational_correction.then(|| BladeStation {
+                    r_over_r: options.reference_r[k] / options.reference_tip,
+                    c_over_r: options.reference_chord[k] / options.reference_r[k],
+                    tsr: options.reference_tsr,
+                });
+                station_polar(
+                    &rows,
+                    station,
+                    options.extrapolate.then_some(options.aspect_ratio),
+                )
+                .map_err(|e| format!("section {k}: {e}"))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Self {
+            options,
+            polars,
+            handles: None,
+        })
+    }
+}
+
+impl ExplicitComponent for Bem {
+    fn setup(&mut self, io: &mut Io) {
+        let (n, m) = (io.nodes(), self.options.reference_r.len());
+        let node = |io: &mut Io, name: &str, fill: f64, units: &str, what: &str| {
+            io.add_input(name, VarSpec::vector(n, fill).units(units).describe(what))
+        };
+        let v = node(io, "V", 30.0, "m/s", "flight speed");
+        let omega = node(io, "omega", 100.0, "rad/s", "rotation rate");
+        let rho = node(io, "density", 0.116, "kg/m**3", "air density");
+        let mu = node(io, "viscosity", 1.42e-5, "Pa*s", "dynamic viscosity");
+        let asound = node(io, "speed_of_sound", 295.1, "m/s", "speed of sound");
+        let alpha = node(io, "alpha", 0.0, "rad", "the propeller's angle to the flow");
+        let station = |io: &mut Io, name: &str, values: &[f64], units: &str, what: &str| {
+            io.add_input(name, VarSpec::values(values).units(units).describe(what))
+        };
+        let twist0: Vec<f64> = [
+            66.95, 56.54, 49.08, 42.99, 38.37, 34.54, 31.69, 29.59, 27.26,
+        ]
+        .iter()
+        .map(|d: &f64| d.to_radians())
+        .collect();
+        let twist_default: Vec<f64> = (0..m).map(|k| twist0[k.min(twist0.len() - 1)]).collect();
+        let r = station(
+            io,
+            "r",
+            &self.options.reference_r.clone(),
+            "m",
+            "station radii",
+        );
+        let chord = station(
+            io,
+            "chord",
+            &self.options.reference_chord.clone(),
+            "m",
+            "chords",
+        );
+        let twist = station(io, "twist", &twist_default, "rad", "twist angles");
+        let tip = io.add_input(
+            "Rtip",
+            VarSpec::scalar(self.options.reference_tip)
+                .units("m")
+                .describe("tip radius"),
+        );
+        let out = |io: &mut Io, name: &str, units: Option<&str>, what: &str| {
+            io.add_output(
+                name,
+                VarSpec::vector(n, 0.0).maybe_units(units).describe(what),
+            )
+        };
+        let thrust = out(io, "thrust", Some("N"), "thrust of one propeller");
+        let torque = out(io, "torque", Some("N*m"), "shaft torque");
+        let power = out(io, "P_shaft", Some("W"), "shaft power QΩ");
+        let ct = out(io, "CT", None, "thrust coefficient T/(ρn²D⁴)");
+        let cq = out(io, "CQ", None, "torque coefficient Q/(ρn²D⁵)");
+        let cp = out(io, "CP", None, "power coefficient 2πCQ");
+        let eta = out(io, "eta", None, "propulsive efficiency TV/P");
+        let j = out(io, "J", None, "advance ratio V/(nD)");
+        let per_section = |io: &mut Io, name: &str, what: &str| {
+            io.add_output(name, VarSpec::matrix(n, m, 0.0).units("N/m").describe(what))
+        };
+        let np = per_section(
+            io,
+            "Np",
+            "normal (thrust-wise) load per unit length, per node and section",
+        );
+        let tp = per_section(
+            io,
+            "Tp",
+            "tangential load per unit length, per node and section",
+        );
+        let node_inputs = [v, omega, rho, mu, asound, alpha];
+        let design = [r, chord, twist, tip];
+        for o in [thrust, torque, power, ct, cq, cp, eta, j] {
+            for i in node_inputs {
+                io.declare_partials(o, i, Sparsity::Diagonal);
+            }
+            for i in design {
+                io.declare_partials(o, i, Sparsity::Dense);
+            }
+        }
+        // a section's loads read its node's inflow, its own geometry, and the tip (tip loss)
+        let by_node: (Vec<usize>, Vec<usize>) = (0..n * m).map(|k| (k, k / m)).unzip();
+        let by_section: (Vec<usize>, Vec<usize>) = (0..n * m).map(|k| (k, k % m)).unzip();
+        for o in [np, tp] {
+            for i in node_inputs {
+                io.declare_partials(
+                    o,
+                    i,
+                    Sparsity::Coo {
+                        rows: by_node.0.clone(),
+                        cols: by_node.1.clone(),
+                    },
+                );
+            }
+            for i in [r, chord, twist] {
+                io.declare_partials(
+                    o,
+                    i,
+                    Sparsity::Coo {
+                        rows: by_section.0.clone(),
+                        cols: by_section.1.clone(),
+                    },
+                );
+            }
+            io.declare_partials(o, tip, Sparsity::Dense);
+        }
+        self.handles = Some(Handles {
+            v,
+            omega,
+            rho,
+            mu,
+            asound,
+            alpha,
+            r,
+            chord,
+            twist,
+            tip,
+            thrust,
+            torque,
+            power,
+            ct,
+            cq,
+            cp,
+            eta,
+            j,
+            np,
+            tp,
+        });
+    }
+
+    fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
+        let h = self
+            .handles
+            .ok_or_else(|| ComputeError::new("setup not run"))?;
+        let m = self.polars.len();
+        let rotor = Rotor::propeller(
+            S::constant(self.options.hub_radius),
+            i[h.tip][0],
+            self.options.blades,
+        );
+        let airfoils: Vec<StationAirfoil> = self.polars.iter().map(StationAirfoil).collect();
+        let sections: Vec<Section<S, &StationAirfoil>> = (0..m)
+            .map(|k| Section::new(i[h.r][k], i[h.chord][k], i[h.twist][k], &airfoils[k]))
+            .collect();
+        for k in 0..i[h.v].len() {
+            let (v, omega, rho) = (i[h.v][k], i[h.omega][k], i[h.rho][k]);
+            if v.value() <= 0.0 || omega.value() <= 0.0 {
+                return Err(ComputeError::new(format!(
+                    "node {k}: the propeller needs V > 0 and Ω > 0, found V = {} m/s, Ω = {} rad/s",
+                    v.value(),
+                    omega.value()
+                )));
+            }
+            let vx = v * i[h.alpha][k].cos();
+            let ops: Vec<OperatingPoint<S>> = sections
+                .iter()
+                .map(|s| OperatingPoint {
+                    vx,
+                    vy: omega * s.r,
+                    rho,
+                    pitch: S::constant(0.0),
+                    mu: i[h.mu][k],
+                    asound: i[h.asound][k],
+                })
+                .collect();
+            let loads = solve_rotor(&rotor, &sections, &ops).map_err(|e| {
+                ComputeError::new(format!(
+                    "node {k} (V = {} m/s, Ω = {} rad/s): BEM section {}: {:?}",
+                    v.value(),
+                    omega.value(),
+                    e.section,
+                    e.failure
+                ))
+            })?;
+            let (thrust, torque) =
+                thrust_torque(&rotor, &sections, &loads, Quadrature::TrapezoidHubTip)
+                    .map_err(|e| ComputeError::new(format!("node {k}: {:?}", e.failure)))?;
+            let c = propeller_coefficients(thrust, torque, v, omega, rho, &rotor);
+            o[h.thrust][k] = thrust;
+            o[h.torque][k] = torque;
+            o[h.power][k] = c.power;
+            o[h.ct][k] = c.ct;
+            o[h.cq][k] = c.cq;
+            o[h.cp][k] = c.cp;
+            o[h.eta][k] = c.eta;
+            o[h.j][k] = c.j;
+            for (s, out) in loads.iter().enumerate() {
+                o[h.np][k * m + s] = out.np;
+                o[h.tp][k * m + s] = out.tp;
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::fd_check;
+
+    /// CCBlade.jl's propeller tutorial, the APC thin-electric 10×5 (../shared/reference/bem/
+    /// cases.json `apc_thin_electric_10x5_tutorial`): 18 stations, NACA 4412 already corrected
+    /// and extended to ±180°, 5400 RPM, sea level, J from 0.1 to 0.6. η, CT and CP to 1e-6 (the
+    /// case's tolerance), through the component (one node per J).
+    #[test]
+    fn reproduces_ccblades_apc_propeller_tutorial() {
+        let case: serde_json::Value =
+            serde_json::from_str(include_str!("../../../bem/tests/data/cases.json")).unwrap();
+        let apc = case["cases"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["id"] == "apc_thin_electric_10x5_tutorial")
+            .unwrap();
+        // the NACA 4412 table (α in radians) as a one-Reynolds CSV
+        let table =
+            include_str!("../../../bem/tests/data/airfoils/naca4412_rotcorr_Re5e4_radians.dat");
+        let mut csv = String::from("re,alpha_deg,cl,cd\n");
+        for line in table.lines().skip(3) {
+            let f: Vec<f64> = line
+                .split_whitespace()
+                .filter_map(|v| v.parse().ok())
+                .collect();
+            if f.len() >= 3 {
+                csv.push_str(&format!("5e4,{},{},{}\n", f[0].to_degrees(), f[1], f[2]));
+            }
+        }
+        let path = std::env::temp_dir().join(format!("apc-naca4412-{}.csv", std::process::id()));
+        std::fs::write(&path, csv).unwrap();
+        let stations = apc["sections"]["r_over_R_chord_over_R_twist_deg"]
+            .as_array()
+            .unwrap();
+        let tip = 0.127;
+        let (r, chord, twist): (Vec<f64>, Vec<f64>, Vec<f64>) = stations
+            .iter()
+            .map(|s| {
+                let s = s.as_array().unwrap();
+                let v = |k: usize| s[k].as_f64().unwrap();
+                (v(0) * tip, v(1) * tip, v(2).to_radians())
+            })
+            .fold((vec![], vec![], vec![]), |mut acc, (a, b, c)| {
+                acc.0.push(a);
+                acc.1.push(b);
+                acc.2.push(c);
+                acc
+            });
+        let options = BemOptions {
+            blades: 2,
+            hub_radius: 0.0127,
+            polar_file: Some(path.to_string_lossy().into()),
+            rotational_correction: false,
+            extrapolate: false,
+            reference_r: r.clone(),
+            reference_chord: chord.clone(),
+            reference_tip: tip,
+            ..Default::default()
+        };
+        let js: Vec<f64> = apc["operating"]["J"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let n = js.len();
+        let omega = 5400.0 * std::f64::consts::PI / 30.0;
+        let mut d = AutoDiff::explicit_on(Bem::new(options).unwrap(), n).unwrap();
+        let mut x = Vec::new();
+        x.extend(
+            js.iter()
+                .map(|j| j * omega / (2.0 * std::f64::consts::PI) * 2.0 * tip),
+        );
+        x.extend(std::iter::repeat_n(omega, n));
+        x.extend(std::iter::repeat_n(1.225, n));
+        x.extend(std::iter::repeat_n(1.81e-5, n));
+        x.extend(std::iter::repeat_n(340.0, n));
+        x.extend(std::iter::repeat_n(0.0, n));
+        x.extend(&r);
+        x.extend(&chord);
+        x.extend(&twist);
+        x.push(tip);
+        let mut y = vec![0.0; d.io().output_len()];
+        d.solve(&x, &mut y).unwrap();
+        std::fs::remove_file(&path).ok();
+        let out = |k: usize| &y[k * n..(k + 1) * n];
+        let (ct, cp, eta) = (out(3), out(5), out(6));
+        for (name, got, key) in [("CT", ct, "CT"), ("CP", cp, "CP"), ("eta", eta, "eta")] {
+            let want: Vec<f64> = apc["expected"][key]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
+            for (g, w) in got.iter().zip(&want) {
+                assert!((g - w).abs() < 1e-6, "{name}: {g} against {w}");
+            }
+        }
+    }
+
+    /// The shipped Eppler 212 polars at the paper's Table 4 blade, one night-orbit point
+    /// (30 m/s, 18,288 m): AD partials against central differences, across the design inputs.
+    #[test]
+    fn partials_match_central_differences_on_the_table_4_blade() {
+        let mut d = AutoDiff::explicit_on(Bem::new(Default::default()).unwrap(), 2).unwrap();
+        let o = BemOptions::default();
+        let twist: Vec<f64> = [
+            66.95, 56.54, 49.08, 42.99, 38.37, 34.54, 31.69, 29.59, 27.26,
+        ]
+        .iter()
+        .map(|v: &f64| v.to_radians())
+        .collect();
+        let mut x = vec![30.0, 34.0, 110.0, 120.0, 0.1163, 0.1163, 1.42e-5, 1.42e-5];
+        x.extend([295.1, 295.1, 0.04, 0.05]);
+        x.extend(&o.reference_r);
+        x.extend(&o.reference_chord);
+        x.extend(&twist);
+        x.push(o.reference_tip);
+        fd_check(&mut d, &x, 1e-5);
+    }
+}
