@@ -62,6 +62,16 @@ pub fn register_all(registry: &mut Registry) {
         propulsion::Bem::new,
     );
     registry.register_explicit(
+        "propulsion.performance_table",
+        "a propeller design's CT(J), CP(J) and η(J) on a grid, by BEM at a reference rotation rate",
+        propulsion::PerformanceTable::new,
+    );
+    registry.register_explicit(
+        "propulsion.propeller_curves",
+        "thrust, shaft power and torque of N propellers from their CT(J), CP(J) tables (C¹ spline)",
+        propulsion::PropellerCurves::new,
+    );
+    registry.register_explicit(
         "propulsion.blade_structure",
         "propeller blade flap-wise bending moment and stress from the section loads, and the blades' mass",
         propulsion::BladeStructure::new,

@@ -26,6 +26,11 @@ use solstice_bem::bem::{
 };
 use solstice_engine::prelude::*;
 
+/// The paper's Table 4 twist, degrees, hub to tip.
+pub(super) const TABLE_4_TWIST_DEG: [f64; 9] = [
+    66.95, 56.54, 49.08, 42.99, 38.37, 34.54, 31.69, 29.59, 27.26,
+];
+
 /// Options of `propulsion.bem`.
 #[derive(Clone, Debug, Deserialize, JsonSchema)]
 #[serde(default, deny_unknown_fields)]
@@ -181,12 +186,7 @@ impl ExplicitComponent for Bem {
         let station = |io: &mut Io, name: &str, values: &[f64], units: &str, what: &str| {
             io.add_input(name, VarSpec::values(values).units(units).describe(what))
         };
-        let twist0: Vec<f64> = [
-            66.95, 56.54, 49.08, 42.99, 38.37, 34.54, 31.69, 29.59, 27.26,
-        ]
-        .iter()
-        .map(|d: &f64| d.to_radians())
-        .collect();
+        let twist0: Vec<f64> = TABLE_4_TWIST_DEG.iter().map(|d| d.to_radians()).collect();
         let twist_default: Vec<f64> = (0..m).map(|k| twist0[k.min(twist0.len() - 1)]).collect();
         let r = station(
             io,
@@ -301,63 +301,131 @@ impl ExplicitComponent for Bem {
             .handles
             .ok_or_else(|| ComputeError::new("setup not run"))?;
         let m = self.polars.len();
+        let blade = BladeGeometry {
+            r: &i[h.r],
+            chord: &i[h.chord],
+            twist: &i[h.twist],
+            tip: i[h.tip][0],
+        };
+        for k in 0..i[h.v].len() {
+            let point = self
+                .operate(
+                    &blade,
+                    &Inflow {
+                        v: i[h.v][k],
+                        omega: i[h.omega][k],
+                        rho: i[h.rho][k],
+                        mu: i[h.mu][k],
+                        asound: i[h.asound][k],
+                        alpha: i[h.alpha][k],
+                    },
+                )
+                .map_err(|e| ComputeError::new(format!("node {k}: {e}")))?;
+            o[h.thrust][k] = point.thrust;
+            o[h.torque][k] = point.torque;
+            o[h.power][k] = point.coefficients.power;
+            o[h.ct][k] = point.coefficients.ct;
+            o[h.cq][k] = point.coefficients.cq;
+            o[h.cp][k] = point.coefficients.cp;
+            o[h.eta][k] = point.coefficients.eta;
+            o[h.j][k] = point.coefficients.j;
+            for s in 0..m {
+                o[h.np][k * m + s] = point.np[s];
+                o[h.tp][k * m + s] = point.tp[s];
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A blade: station radii, chords and twists, and the tip radius.
+pub(super) struct BladeGeometry<'a, S> {
+    pub r: &'a [S],
+    pub chord: &'a [S],
+    pub twist: &'a [S],
+    pub tip: S,
+}
+
+/// The flow at one operating point.
+pub(super) struct Inflow<S> {
+    pub v: S,
+    pub omega: S,
+    pub rho: S,
+    pub mu: S,
+    pub asound: S,
+    pub alpha: S,
+}
+
+/// One operating point's answer.
+pub(super) struct PropellerPoint<S> {
+    pub thrust: S,
+    pub torque: S,
+    pub coefficients: solstice_bem::bem::PropellerCoefficients<S>,
+    pub np: Vec<S>,
+    pub tp: Vec<S>,
+}
+
+impl Bem {
+    /// The number of blade stations.
+    pub(super) fn sections(&self) -> usize {
+        self.polars.len()
+    }
+
+    /// Solves the blade at one operating point.
+    pub(super) fn operate<S: Scalar>(
+        &self,
+        blade: &BladeGeometry<S>,
+        flow: &Inflow<S>,
+    ) -> Result<PropellerPoint<S>, String> {
+        let m = self.polars.len();
         let rotor = Rotor::propeller(
             S::constant(self.options.hub_radius),
-            i[h.tip][0],
+            blade.tip,
             self.options.blades,
         );
         let airfoils: Vec<StationAirfoil> = self.polars.iter().map(StationAirfoil).collect();
         let sections: Vec<Section<S, &StationAirfoil>> = (0..m)
-            .map(|k| Section::new(i[h.r][k], i[h.chord][k], i[h.twist][k], &airfoils[k]))
+            .map(|k| Section::new(blade.r[k], blade.chord[k], blade.twist[k], &airfoils[k]))
             .collect();
-        for k in 0..i[h.v].len() {
-            let (v, omega, rho) = (i[h.v][k], i[h.omega][k], i[h.rho][k]);
-            if v.value() <= 0.0 || omega.value() <= 0.0 {
-                return Err(ComputeError::new(format!(
-                    "node {k}: the propeller needs V > 0 and Ω > 0, found V = {} m/s, Ω = {} rad/s",
-                    v.value(),
-                    omega.value()
-                )));
-            }
-            let vx = v * i[h.alpha][k].cos();
-            let ops: Vec<OperatingPoint<S>> = sections
-                .iter()
-                .map(|s| OperatingPoint {
-                    vx,
-                    vy: omega * s.r,
-                    rho,
-                    pitch: S::constant(0.0),
-                    mu: i[h.mu][k],
-                    asound: i[h.asound][k],
-                })
-                .collect();
-            let loads = solve_rotor(&rotor, &sections, &ops).map_err(|e| {
-                ComputeError::new(format!(
-                    "node {k} (V = {} m/s, Ω = {} rad/s): BEM section {}: {:?}",
-                    v.value(),
-                    omega.value(),
-                    e.section,
-                    e.failure
-                ))
-            })?;
-            let (thrust, torque) =
-                thrust_torque(&rotor, &sections, &loads, Quadrature::TrapezoidHubTip)
-                    .map_err(|e| ComputeError::new(format!("node {k}: {:?}", e.failure)))?;
-            let c = propeller_coefficients(thrust, torque, v, omega, rho, &rotor);
-            o[h.thrust][k] = thrust;
-            o[h.torque][k] = torque;
-            o[h.power][k] = c.power;
-            o[h.ct][k] = c.ct;
-            o[h.cq][k] = c.cq;
-            o[h.cp][k] = c.cp;
-            o[h.eta][k] = c.eta;
-            o[h.j][k] = c.j;
-            for (s, out) in loads.iter().enumerate() {
-                o[h.np][k * m + s] = out.np;
-                o[h.tp][k * m + s] = out.tp;
-            }
+        let (v, omega) = (flow.v, flow.omega);
+        if v.value() <= 0.0 || omega.value() <= 0.0 {
+            return Err(format!(
+                "the propeller needs V > 0 and Ω > 0, found V = {} m/s, Ω = {} rad/s",
+                v.value(),
+                omega.value()
+            ));
         }
-        Ok(())
+        let vx = v * flow.alpha.cos();
+        let ops: Vec<OperatingPoint<S>> = sections
+            .iter()
+            .map(|s| OperatingPoint {
+                vx,
+                vy: omega * s.r,
+                rho: flow.rho,
+                pitch: S::constant(0.0),
+                mu: flow.mu,
+                asound: flow.asound,
+            })
+            .collect();
+        let loads = solve_rotor(&rotor, &sections, &ops).map_err(|e| {
+            format!(
+                "V = {} m/s, Ω = {} rad/s: BEM section {}: {:?}",
+                v.value(),
+                omega.value(),
+                e.section,
+                e.failure
+            )
+        })?;
+        let (thrust, torque) =
+            thrust_torque(&rotor, &sections, &loads, Quadrature::TrapezoidHubTip)
+                .map_err(|e| format!("{:?}", e.failure))?;
+        Ok(PropellerPoint {
+            thrust,
+            torque,
+            coefficients: propeller_coefficients(thrust, torque, v, omega, flow.rho, &rotor),
+            np: loads.iter().map(|l| l.np).collect(),
+            tp: loads.iter().map(|l| l.tp).collect(),
+        })
     }
 }
 

@@ -3,10 +3,14 @@
 mod actuator_disk;
 mod bem;
 mod blade_structure;
+mod curves;
 mod motor;
 mod polar_data;
 
 pub use actuator_disk::{ActuatorDisk, ActuatorDiskOptions};
 pub use bem::{Bem, BemOptions};
 pub use blade_structure::{BladeStructure, BladeStructureOptions};
+pub use curves::{
+    PerformanceTable, PerformanceTableOptions, PropellerCurves, PropellerCurvesOptions,
+};
 pub use motor::{Motor, MotorOptions};
