@@ -24,7 +24,8 @@ fn default_grid() -> Vec<f64> {
 }
 
 fn check_grid(grid: &[f64]) -> Result<(), String> {
-    if grid.len() < 3 || grid.windows(2).any(|w| !(w[1] > w[0])) || grid[0] <= 0.0 {
+    let increasing = grid.windows(2).all(|w| w[1] > w[0]);
+    if grid.len() < 3 || !increasing || grid.iter().any(|v| !v.is_finite()) || grid[0] <= 0.0 {
         return Err(format!(
             "`j_grid` needs 3 or more increasing advance ratios above 0, found {grid:?}"
         ));
