@@ -434,12 +434,9 @@ mod tests {
     use super::*;
     use crate::testing::fd_check;
 
-    /// CCBlade.jl's propeller tutorial, the APC thin-electric 10×5 (../shared/reference/bem/
-    /// cases.json `apc_thin_electric_10x5_tutorial`): 18 stations, NACA 4412 already corrected
-    /// and extended to ±180°, 5400 RPM, sea level, J from 0.1 to 0.6. η, CT and CP to 1e-6 (the
-    /// case's tolerance), through the component (one node per J).
-    #[test]
-    fn reproduces_ccblades_apc_propeller_tutorial() {
+    /// The APC thin-electric 10×5 of CCBlade.jl's tutorial as a component over the advance
+    /// ratios `js` (5400 RPM, sea level), with its inputs; and the case's JSON.
+    fn apc(js: Option<&[f64]>) -> (Box<dyn Discipline>, Vec<f64>, serde_json::Value) {
         let case: serde_json::Value =
             serde_json::from_str(include_str!("../../../bem/tests/data/cases.json")).unwrap();
         let apc = case["cases"]
@@ -447,8 +444,9 @@ mod tests {
             .unwrap()
             .iter()
             .find(|c| c["id"] == "apc_thin_electric_10x5_tutorial")
-            .unwrap();
-        // the NACA 4412 table (α in radians) as a one-Reynolds CSV
+            .unwrap()
+            .clone();
+        // the NACA 4412 table (α in radians, already corrected and extended) as a one-Re CSV
         let table =
             include_str!("../../../bem/tests/data/airfoils/naca4412_rotcorr_Re5e4_radians.dat");
         let mut csv = String::from("re,alpha_deg,cl,cd\n");
@@ -461,25 +459,24 @@ mod tests {
                 csv.push_str(&format!("5e4,{},{},{}\n", f[0].to_degrees(), f[1], f[2]));
             }
         }
-        let path = std::env::temp_dir().join(format!("apc-naca4412-{}.csv", std::process::id()));
+        let path = std::env::temp_dir().join(format!(
+            "apc-naca4412-{}-{:?}.csv",
+            std::process::id(),
+            std::thread::current().id()
+        ));
         std::fs::write(&path, csv).unwrap();
-        let stations = apc["sections"]["r_over_R_chord_over_R_twist_deg"]
-            .as_array()
-            .unwrap();
         let tip = 0.127;
-        let (r, chord, twist): (Vec<f64>, Vec<f64>, Vec<f64>) = stations
-            .iter()
-            .map(|s| {
-                let s = s.as_array().unwrap();
-                let v = |k: usize| s[k].as_f64().unwrap();
-                (v(0) * tip, v(1) * tip, v(2).to_radians())
-            })
-            .fold((vec![], vec![], vec![]), |mut acc, (a, b, c)| {
-                acc.0.push(a);
-                acc.1.push(b);
-                acc.2.push(c);
-                acc
-            });
+        let mut geometry = (vec![], vec![], vec![]);
+        for s in apc["sections"]["r_over_R_chord_over_R_twist_deg"]
+            .as_array()
+            .unwrap()
+        {
+            let v = |k: usize| s[k].as_f64().unwrap();
+            geometry.0.push(v(0) * tip);
+            geometry.1.push(v(1) * tip);
+            geometry.2.push(v(2).to_radians());
+        }
+        let (r, chord, twist) = geometry;
         let options = BemOptions {
             blades: 2,
             hub_radius: 0.0127,
@@ -491,45 +488,100 @@ mod tests {
             reference_tip: tip,
             ..Default::default()
         };
-        let js: Vec<f64> = apc["operating"]["J"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|v| v.as_f64().unwrap())
-            .collect();
-        let n = js.len();
-        let omega = 5400.0 * std::f64::consts::PI / 30.0;
-        let mut d = AutoDiff::explicit_on(Bem::new(options).unwrap(), n).unwrap();
-        let mut x = Vec::new();
-        x.extend(
-            js.iter()
-                .map(|j| j * omega / (2.0 * std::f64::consts::PI) * 2.0 * tip),
-        );
-        x.extend(std::iter::repeat_n(omega, n));
-        x.extend(std::iter::repeat_n(1.225, n));
-        x.extend(std::iter::repeat_n(1.81e-5, n));
-        x.extend(std::iter::repeat_n(340.0, n));
-        x.extend(std::iter::repeat_n(0.0, n));
-        x.extend(&r);
-        x.extend(&chord);
-        x.extend(&twist);
-        x.push(tip);
-        let mut y = vec![0.0; d.io().output_len()];
-        d.solve(&x, &mut y).unwrap();
-        std::fs::remove_file(&path).ok();
-        let out = |k: usize| &y[k * n..(k + 1) * n];
-        let (ct, cp, eta) = (out(3), out(5), out(6));
-        for (name, got, key) in [("CT", ct, "CT"), ("CP", cp, "CP"), ("eta", eta, "eta")] {
-            let want: Vec<f64> = apc["expected"][key]
+        let js: Vec<f64> = match js {
+            Some(js) => js.to_vec(),
+            None => apc["operating"]["J"]
                 .as_array()
                 .unwrap()
                 .iter()
                 .map(|v| v.as_f64().unwrap())
-                .collect();
-            for (g, w) in got.iter().zip(&want) {
+                .collect(),
+        };
+        let n = js.len();
+        let omega = 5400.0 * std::f64::consts::PI / 30.0;
+        let d: Box<dyn Discipline> =
+            Box::new(AutoDiff::explicit_on(Bem::new(options).unwrap(), n).unwrap());
+        std::fs::remove_file(&path).ok();
+        let mut x = Vec::new();
+        x.extend(js.iter().map(|j| j * omega / std::f64::consts::PI * tip));
+        for v in [omega, 1.225, 1.81e-5, 340.0, 0.0] {
+            x.extend(std::iter::repeat_n(v, n));
+        }
+        x.extend(&r);
+        x.extend(&chord);
+        x.extend(&twist);
+        x.push(tip);
+        (d, x, apc)
+    }
+
+    /// CCBlade.jl's propeller tutorial (../shared/reference/bem/cases.json
+    /// `apc_thin_electric_10x5_tutorial`): 18 stations, 5400 RPM, J from 0.1 to 0.6. η, CT and
+    /// CP to 1e-6 (the case's tolerance), through the component (one node per J).
+    #[test]
+    fn reproduces_ccblades_apc_propeller_tutorial() {
+        let (mut d, x, apc) = apc(None);
+        let n = apc["operating"]["J"].as_array().unwrap().len();
+        let mut y = vec![0.0; d.io().output_len()];
+        d.solve(&x, &mut y).unwrap();
+        let out = |k: usize| &y[k * n..(k + 1) * n];
+        for (name, got) in [("CT", out(3)), ("CP", out(5)), ("eta", out(6))] {
+            let want = apc["expected"][name].as_array().unwrap();
+            for (g, w) in got.iter().zip(want) {
+                let w = w.as_f64().unwrap();
                 assert!((g - w).abs() < 1e-6, "{name}: {g} against {w}");
             }
         }
+    }
+
+    /// The same propeller against the UIUC wind-tunnel points (UIUC propeller database vol. 1,
+    /// apce_10x5, as cases.json lists them), over the whole measured range J = 0.11 … 0.58: the
+    /// efficiency within 7.5 % of every point and 5 % on average. The model over-predicts by
+    /// 2–7 % (worst near J = 0.35), as CCBlade's own tutorial plot shows: this component
+    /// reproduces CCBlade to 1e-6, so the gap is the BEM model's and the polar's, not the code's.
+    #[test]
+    fn apc_efficiency_is_within_a_few_percent_of_the_uiuc_tunnel_data() {
+        let rows: Vec<Vec<f64>> = {
+            let (_, _, apc) = apc(Some(&[0.3]));
+            apc["experimental_UIUC"]["rows"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|r| {
+                    r.as_array()
+                        .unwrap()
+                        .iter()
+                        .map(|v| v.as_f64().unwrap())
+                        .collect()
+                })
+                .collect()
+        };
+        let js: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+        let (mut d, x, _) = apc(Some(&js));
+        let n = js.len();
+        let mut y = vec![0.0; d.io().output_len()];
+        d.solve(&x, &mut y).unwrap();
+        println!("    J     η UIUC   η BEM    error");
+        let mut total = 0.0;
+        for (k, row) in rows.iter().enumerate() {
+            let eta = y[6 * n + k];
+            let error = (eta - row[3]) / row[3];
+            println!(
+                "{:6.3}  {:7.3}  {:7.3}  {:+6.1} %",
+                row[0],
+                row[3],
+                eta,
+                100.0 * error
+            );
+            assert!(
+                error.abs() < 0.075,
+                "J = {}: η {eta} against {}",
+                row[0],
+                row[3]
+            );
+            total += error.abs();
+        }
+        let mean = total / rows.len() as f64;
+        assert!(mean < 0.05, "mean error {mean}");
     }
 
     /// The shipped Eppler 212 polars at the paper's Table 4 blade, one night-orbit point
