@@ -605,3 +605,85 @@ mod tests {
         fd_check(&mut d, &x, 1e-5);
     }
 }
+
+#[cfg(test)]
+mod bad_input {
+    use super::*;
+
+    fn table_4(nodes: usize) -> (Box<dyn Discipline>, Vec<f64>) {
+        let d: Box<dyn Discipline> =
+            Box::new(AutoDiff::explicit_on(Bem::new(Default::default()).unwrap(), nodes).unwrap());
+        let o = BemOptions::default();
+        let mut x = vec![30.0; nodes];
+        for v in [80.0, 0.1163, 1.42e-5, 295.1, 0.0] {
+            x.extend(std::iter::repeat_n(v, nodes));
+        }
+        x.extend(&o.reference_r);
+        x.extend(&o.reference_chord);
+        x.extend(TABLE_4_TWIST_DEG.iter().map(|d| d.to_radians()));
+        x.push(o.reference_tip);
+        (d, x)
+    }
+
+    fn error_with(edit: impl Fn(&mut Vec<f64>)) -> String {
+        let (mut d, mut x) = table_4(1);
+        edit(&mut x);
+        let mut y = vec![0.0; d.io().output_len()];
+        d.solve(&x, &mut y).unwrap_err().message
+    }
+
+    #[test]
+    fn zero_or_negative_geometry_and_speed_are_clear_errors() {
+        // inputs: V, Ω, ρ, μ, a, α (one node), then r[9], chord[9], twist[9], Rtip
+        let e = error_with(|x| x[1] = 0.0);
+        assert!(e.contains("Ω > 0"), "{e}");
+        let e = error_with(|x| x[1] = -50.0);
+        assert!(e.contains("Ω > 0"), "{e}");
+        let e = error_with(|x| x[6 + 9 + 3] = 0.0);
+        assert!(e.contains("section 3"), "{e}");
+        let e = error_with(|x| x[6 + 2] = -0.3);
+        assert!(e.contains("section 2"), "{e}");
+        // hub at or beyond the tip
+        let e = error_with(|x| x[6 + 27] = 0.1);
+        assert!(e.contains("beyond Rtip = 0.1"), "{e}");
+    }
+
+    #[test]
+    fn a_polar_file_off_a_common_grid_is_a_clear_error() {
+        let dir = std::env::temp_dir();
+        let write = |name: &str, text: &str| {
+            let p = dir.join(format!("{name}-{}.csv", std::process::id()));
+            std::fs::write(&p, text).unwrap();
+            p.to_string_lossy().to_string()
+        };
+        let mut rows = String::from("re,alpha_deg,cl,cd\n");
+        for re in [1e5, 1e6] {
+            for a in [-8.0, -4.0, 0.0, 4.0, 8.0, 12.0, 16.0] {
+                rows.push_str(&format!("{re},{a},{},{}\n", 0.1 * a, 0.01 + 1e-4 * a * a));
+            }
+        }
+        // one Reynolds number lacks an angle
+        let missing: String = rows
+            .lines()
+            .filter(|l| *l != "1000000,16,1.6,0.0356")
+            .map(|l| format!("{l}\n"))
+            .collect();
+        let bad = |path: String| {
+            Bem::new(BemOptions {
+                polar_file: Some(path),
+                rotational_correction: false,
+                ..Default::default()
+            })
+            .unwrap_err()
+        };
+        let e = bad(write("missing-angle", &missing));
+        assert!(e.contains("does not share the angle grid"), "{e}");
+        // an angle out of order within one Reynolds number
+        let shuffled = rows.replacen("100000,-4,", "100000,-9,", 1);
+        let e = bad(write("unordered", &shuffled));
+        assert!(e.contains("polar for section 0"), "{e}");
+        assert!(e.contains("does not share the angle grid"), "{e}");
+        let e = bad("/nonexistent/polar.csv".into());
+        assert!(e.contains("polar_file `/nonexistent/polar.csv`"), "{e}");
+    }
+}
