@@ -160,7 +160,7 @@ impl Bem {
                     station,
                     options.extrapolate.then_some(options.aspect_ratio),
                 )
-                .map_err(|e| format!("section {k}: {e}"))
+                .map_err(|e| format!("polar for section {k}: {e}"))
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Self {
