@@ -127,6 +127,18 @@ pub struct Bem {
 impl Bem {
     /// The propeller with these options (reads and prepares the polars).
     pub fn new(options: BemOptions) -> Result<Self, String> {
+        let text = match &options.polar_file {
+            Some(path) => {
+                std::fs::read_to_string(path).map_err(|e| format!("polar_file `{path}`: {e}"))?
+            }
+            None => E212.to_string(),
+        };
+        Self::with_polar_table(options, &text)
+    }
+
+    /// The propeller on the polar table `table` (CSV text with `re, alpha_deg, cl, cd`) instead
+    /// of the one `polar_file` names.
+    pub fn with_polar_table(options: BemOptions, table: &str) -> Result<Self, String> {
         require_positive(&[
             ("hub_radius", options.hub_radius),
             ("reference_tip", options.reference_tip),
@@ -141,13 +153,7 @@ impl Bem {
                 options.blades
             ));
         }
-        let text = match &options.polar_file {
-            Some(path) => {
-                std::fs::read_to_string(path).map_err(|e| format!("polar_file `{path}`: {e}"))?
-            }
-            None => E212.to_string(),
-        };
-        let rows = parse_rows(&text)?;
+        let rows = parse_rows(table)?;
         let polars = (0..m)
             .map(|k| {
                 let station = options.rotational_correction.then(|| BladeStation {
@@ -434,8 +440,8 @@ mod tests {
     use super::*;
     use crate::testing::fd_check;
 
-    /// The APC thin-electric 10×5 of CCBlade.jl's tutorial as a component over the advance
-    /// ratios `js` (5400 RPM, sea level), with its inputs; and the case's JSON.
+    /// The APC thin-electric 10×5 (the `apc` fixture) over the advance ratios `js` (the case's
+    /// own when `None`), with its inputs and the case's JSON.
     fn apc(js: Option<&[f64]>) -> (Box<dyn Discipline>, Vec<f64>, serde_json::Value) {
         let case: serde_json::Value =
             serde_json::from_str(include_str!("../../../bem/tests/data/cases.json")).unwrap();
@@ -446,48 +452,6 @@ mod tests {
             .find(|c| c["id"] == "apc_thin_electric_10x5_tutorial")
             .unwrap()
             .clone();
-        // the NACA 4412 table (α in radians, already corrected and extended) as a one-Re CSV
-        let table =
-            include_str!("../../../bem/tests/data/airfoils/naca4412_rotcorr_Re5e4_radians.dat");
-        let mut csv = String::from("re,alpha_deg,cl,cd\n");
-        for line in table.lines().skip(3) {
-            let f: Vec<f64> = line
-                .split_whitespace()
-                .filter_map(|v| v.parse().ok())
-                .collect();
-            if f.len() >= 3 {
-                csv.push_str(&format!("5e4,{},{},{}\n", f[0].to_degrees(), f[1], f[2]));
-            }
-        }
-        let path = std::env::temp_dir().join(format!(
-            "apc-naca4412-{}-{:?}.csv",
-            std::process::id(),
-            std::thread::current().id()
-        ));
-        std::fs::write(&path, csv).unwrap();
-        let tip = 0.127;
-        let mut geometry = (vec![], vec![], vec![]);
-        for s in apc["sections"]["r_over_R_chord_over_R_twist_deg"]
-            .as_array()
-            .unwrap()
-        {
-            let v = |k: usize| s[k].as_f64().unwrap();
-            geometry.0.push(v(0) * tip);
-            geometry.1.push(v(1) * tip);
-            geometry.2.push(v(2).to_radians());
-        }
-        let (r, chord, twist) = geometry;
-        let options = BemOptions {
-            blades: 2,
-            hub_radius: 0.0127,
-            polar_file: Some(path.to_string_lossy().into()),
-            rotational_correction: false,
-            extrapolate: false,
-            reference_r: r.clone(),
-            reference_chord: chord.clone(),
-            reference_tip: tip,
-            ..Default::default()
-        };
         let js: Vec<f64> = match js {
             Some(js) => js.to_vec(),
             None => apc["operating"]["J"]
@@ -497,20 +461,8 @@ mod tests {
                 .map(|v| v.as_f64().unwrap())
                 .collect(),
         };
-        let n = js.len();
-        let omega = 5400.0 * std::f64::consts::PI / 30.0;
-        let d: Box<dyn Discipline> =
-            Box::new(AutoDiff::explicit_on(Bem::new(options).unwrap(), n).unwrap());
-        std::fs::remove_file(&path).ok();
-        let mut x = Vec::new();
-        x.extend(js.iter().map(|j| j * omega / std::f64::consts::PI * tip));
-        for v in [omega, 1.225, 1.81e-5, 340.0, 0.0] {
-            x.extend(std::iter::repeat_n(v, n));
-        }
-        x.extend(&r);
-        x.extend(&chord);
-        x.extend(&twist);
-        x.push(tip);
+        let (bem, x) = super::super::apc::apc_10x5(&js).unwrap();
+        let d: Box<dyn Discipline> = Box::new(AutoDiff::explicit_on(bem, js.len()).unwrap());
         (d, x, apc)
     }
 

@@ -1,6 +1,7 @@
 //! Propulsion: the propeller models and the motor that drives them.
 
 mod actuator_disk;
+pub mod apc;
 mod bem;
 mod blade_structure;
 mod curves;
