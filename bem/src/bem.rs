@@ -69,7 +69,10 @@ pub use integrate::{
     HelicopterCoefficients, PropellerCoefficients, Quadrature, TurbineCoefficients,
 };
 pub use residual::residual;
-pub use solve::{solve, solve_rotor, solve_rotor_zero_on_failure, BemError, SectionFailure};
+pub use solve::{
+    inflow_root, solve, solve_at_root, solve_rotor, solve_rotor_zero_on_failure, BemError,
+    SectionFailure,
+};
 pub use types::{HighThrust, OperatingPoint, Outputs, Rotor, Section, TipLoss};
 
 use num_dual::DualNum;

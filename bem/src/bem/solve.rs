@@ -130,23 +130,34 @@ pub fn solve<S: BemScalar, A: Airfoil>(
     section: &Section<S, A>,
     op: &OperatingPoint<S>,
 ) -> Result<Outputs<S>, SectionFailure> {
-    let rotor_re = rotor.map(|x| x.re());
-    let section_re = section.map(|x| x.re());
-    let op_re = op.map(|x| x.re());
-    validate(&rotor_re, &section_re, &op_re)?;
+    let root = inflow_root(
+        &rotor.map(|x| x.re()),
+        &section.map(|x| x.re()),
+        &op.map(|x| x.re()),
+    )?;
+    solve_at_root(rotor, section, op, root)
+}
 
+/// The converged inflow angle φ* of a section, in `f64` (bracketed as [`solve`] documents, then
+/// Brent); `None` where the section carries no load (at the hub or tip, or with no inflow).
+pub fn inflow_root<A: Airfoil>(
+    rotor_re: &Rotor<f64>,
+    section_re: &Section<f64, &A>,
+    op_re: &OperatingPoint<f64>,
+) -> Result<Option<f64>, SectionFailure> {
+    validate(rotor_re, section_re, op_re)?;
     let r = section_re.r;
     if (r - rotor_re.r_hub).abs() <= ZERO_TOL || (r - rotor_re.r_tip).abs() <= ZERO_TOL {
-        return Ok(Outputs::zero());
+        return Ok(None);
     }
     let vx_zero = op_re.vx.abs() <= ZERO_TOL;
     let vy_zero = op_re.vy.abs() <= ZERO_TOL;
     if vx_zero && vy_zero {
-        return Ok(Outputs::zero());
+        return Ok(None);
     }
 
     let theta = section_re.theta + op_re.pitch;
-    let f = |phi: f64| residual(phi, &rotor_re, &section_re, &op_re).0;
+    let f = |phi: f64| residual(phi, rotor_re, section_re, op_re).0;
     let (order, from_90) = quadrant_order(op_re.vx, op_re.vy, theta);
     let bracket = order.iter().find_map(|&q| {
         // Scan away from φ = 0 (or, when parked, from 90° down in the first quadrant).
@@ -159,15 +170,29 @@ pub fn solve<S: BemScalar, A: Airfoil>(
     });
     let Some((lower, upper)) = bracket else {
         return Err(SectionFailure::NoBracket {
-            op: op_re,
+            op: *op_re,
             r,
             theta,
         });
     };
-
-    let phi_star = brent(f, lower, upper, &BrentOptions::default())
+    brent(f, lower, upper, &BrentOptions::default())
         .filter(|phi| phi.is_finite())
-        .ok_or(SectionFailure::NonFiniteRoot)?;
+        .map(Some)
+        .ok_or(SectionFailure::NonFiniteRoot)
+}
+
+/// The section's outputs at a root [`inflow_root`] found (its `f64` value at the same point),
+/// with the derivatives carried through it by the implicit function theorem: the expensive
+/// bracketing and Brent iterations run once, and each derivative pass only lifts the root.
+pub fn solve_at_root<S: BemScalar, A: Airfoil>(
+    rotor: &Rotor<S>,
+    section: &Section<S, A>,
+    op: &OperatingPoint<S>,
+    root: Option<f64>,
+) -> Result<Outputs<S>, SectionFailure> {
+    let Some(phi_star) = root else {
+        return Ok(Outputs::zero());
+    };
     let phi = lift_root(phi_star, rotor, section, op)?;
     Ok(residual(phi, rotor, section, op).1)
 }

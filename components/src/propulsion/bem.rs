@@ -21,8 +21,8 @@ use schemars::JsonSchema;
 use serde::Deserialize;
 use solstice_airfoil::{BladeStation, Polar};
 use solstice_bem::bem::{
-    propeller_coefficients, solve_rotor, thrust_torque, Airfoil, BemScalar, OperatingPoint,
-    Quadrature, Rotor, Section,
+    inflow_root, propeller_coefficients, solve_at_root, thrust_torque, Airfoil, BemScalar,
+    OperatingPoint, Quadrature, Rotor, Section,
 };
 use solstice_engine::prelude::*;
 
@@ -116,9 +116,48 @@ impl Airfoil for StationAirfoil<'_> {
     }
 }
 
+/// The converged inflow angles of recent operating points, keyed by their real inputs, so that a
+/// linearization's derivative passes (at the point just evaluated) skip the bracketing and Brent
+/// iterations and only lift the roots. A miss solves afresh; the cache is a speed-up only.
+#[derive(Debug, Default)]
+struct RootCache(std::sync::Mutex<Vec<(Vec<f64>, Vec<Option<f64>>)>>);
+
+impl Clone for RootCache {
+    fn clone(&self) -> Self {
+        Self::default()
+    }
+}
+
+impl RootCache {
+    /// Points kept (a multipoint component solves many per evaluation).
+    const CAPACITY: usize = 256;
+
+    fn get_or_insert(
+        &self,
+        key: Vec<f64>,
+        solve: impl FnOnce() -> Result<Vec<Option<f64>>, String>,
+    ) -> Result<Vec<Option<f64>>, String> {
+        let mut entries = self
+            .0
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        if let Some((_, roots)) = entries.iter().find(|(k, _)| *k == key) {
+            return Ok(roots.clone());
+        }
+        let roots = solve()?;
+        if entries.len() >= Self::CAPACITY {
+            entries.remove(0);
+        }
+        entries.push((key, roots.clone()));
+        Ok(roots)
+    }
+}
+
 /// The propeller.
 #[derive(Clone, Debug)]
 pub struct Bem {
+    /// Converged inflow angles of the last operating points solved, by their `f64` inputs.
+    roots: RootCache,
     options: BemOptions,
     polars: Vec<Polar>,
     handles: Option<Handles>,
@@ -170,6 +209,7 @@ impl Bem {
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Self {
+            roots: RootCache::default(),
             options,
             polars,
             handles: None,
@@ -413,15 +453,47 @@ impl Bem {
                 asound: flow.asound,
             })
             .collect();
-        let loads = solve_rotor(&rotor, &sections, &ops).map_err(|e| {
+        let failed = |section: usize, failure: &dyn std::fmt::Debug| {
             format!(
-                "V = {} m/s, Ω = {} rad/s: BEM section {}: {:?}",
+                "V = {} m/s, Ω = {} rad/s: BEM section {section}: {failure:?}",
                 v.value(),
                 omega.value(),
-                e.section,
-                e.failure
             )
+        };
+        // the roots in f64 once per point, whatever scalar this pass carries
+        let key: Vec<f64> = [
+            v,
+            omega,
+            flow.rho,
+            flow.mu,
+            flow.asound,
+            flow.alpha,
+            blade.tip,
+        ]
+        .iter()
+        .chain(blade.r)
+        .chain(blade.chord)
+        .chain(blade.twist)
+        .map(|x| x.value())
+        .collect();
+        let roots = self.roots.get_or_insert(key, || {
+            let rotor_re = rotor.map(|x| x.value());
+            (0..m)
+                .map(|k| {
+                    inflow_root(
+                        &rotor_re,
+                        &sections[k].map(|x| x.value()),
+                        &ops[k].map(|x| x.value()),
+                    )
+                    .map_err(|e| failed(k, &e))
+                })
+                .collect()
         })?;
+        let loads = (0..m)
+            .map(|k| {
+                solve_at_root(&rotor, &sections[k], &ops[k], roots[k]).map_err(|e| failed(k, &e))
+            })
+            .collect::<Result<Vec<_>, String>>()?;
         let (thrust, torque) =
             thrust_torque(&rotor, &sections, &loads, Quadrature::TrapezoidHubTip)
                 .map_err(|e| format!("{:?}", e.failure))?;

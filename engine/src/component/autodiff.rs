@@ -9,8 +9,9 @@ use super::hessian::{HessianPattern, HessianPlan, SecondOrder};
 use super::io::{Inputs, Io, Linearity, Outputs, PartialWrt};
 use super::sparsity::{Pattern, Sparsity};
 use super::traits::{ComputeError, Discipline, ExplicitComponent, ImplicitComponent, Kind};
+use nalgebra::{Const, U1};
 use nalgebra::{DMatrix, DVector};
-use num_dual::{Dual64, HyperDual64};
+use num_dual::{Derivative, Dual64, DualSVec64, HyperDual64};
 use std::marker::PhantomData;
 
 /// Marker: the wrapped component is explicit.
@@ -37,8 +38,15 @@ pub struct AutoDiff<C, K> {
     hyper_in: Vec<HyperDual64>,
     hyper_states: Vec<HyperDual64>,
     hyper_out: Vec<HyperDual64>,
+    lane_in: Vec<DualSVec64<LANES>>,
+    lane_out: Vec<DualSVec64<LANES>>,
     _kind: PhantomData<K>,
 }
+
+/// Colours seeded together in one vector-dual pass of an explicit linearization. Work that does
+/// not depend on the seeds (table lookups, branch decisions, a root's bracketing in `f64`) is done
+/// once for eight colours instead of once per colour.
+const LANES: usize = 8;
 
 impl<C: ExplicitComponent> AutoDiff<C, ExplicitKind> {
     /// Runs the component's `setup` and prepares its pattern and buffers.
@@ -107,6 +115,8 @@ impl<C, K> AutoDiff<C, K> {
             dual_in: vec![Dual64::from(0.0); n_in],
             dual_states: vec![Dual64::from(0.0); if implicit { n_out } else { 0 }],
             dual_out: vec![Dual64::from(0.0); n_out],
+            lane_in: vec![DualSVec64::from_re(0.0); n_in],
+            lane_out: vec![DualSVec64::from_re(0.0); n_out],
             _kind: PhantomData,
         })
     }
@@ -180,6 +190,28 @@ impl<C, K> AutoDiff<C, K> {
     fn harvest_hyper(&self, k: usize, weights: &[f64], values: &mut [f64]) {
         for &(row, entry) in &self.plan.passes[k].reads {
             values[entry] += weights[row] * self.hyper_out[row].eps1eps2;
+        }
+    }
+
+    /// Loads real parts into the vector-dual buffers and seeds colours `first..first + LANES`,
+    /// colour `first + j` on lane `j`.
+    fn seed_lanes(&mut self, inputs: &[f64], first: usize) {
+        for (d, &v) in self.lane_in.iter_mut().zip(inputs) {
+            *d = DualSVec64::from_re(v);
+        }
+        for j in 0..LANES.min(self.pattern.colours - first) {
+            for &c in &self.seeds[first + j] {
+                self.lane_in[c].eps = Derivative::derivative_generic(Const::<LANES>, U1, j);
+            }
+        }
+    }
+
+    fn harvest_lanes(&self, first: usize, values: &mut [f64]) {
+        for j in 0..LANES.min(self.pattern.colours - first) {
+            for &nz in &self.reads[first + j] {
+                let eps = &self.lane_out[self.pattern.rows[nz]].eps;
+                values[nz] = eps.clone().unwrap_generic(Const::<LANES>, U1)[j];
+            }
         }
     }
 
@@ -294,6 +326,17 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         _outputs: &[f64],
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
+        if self.pattern.colours > 2 {
+            for first in (0..self.pattern.colours).step_by(LANES) {
+                self.seed_lanes(inputs, first);
+                self.component.compute(
+                    &Inputs::new(&self.lane_in),
+                    &mut Outputs::new(&mut self.lane_out),
+                )?;
+                self.harvest_lanes(first, values);
+            }
+            return check_partials_finite(values);
+        }
         for k in 0..self.pattern.colours {
             self.seed(inputs, &[], k);
             self.component.compute(
