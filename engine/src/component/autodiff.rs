@@ -210,7 +210,7 @@ impl<C, K> AutoDiff<C, K> {
         for j in 0..LANES.min(self.pattern.colours - first) {
             for &nz in &self.reads[first + j] {
                 let eps = &self.lane_out[self.pattern.rows[nz]].eps;
-                values[nz] = eps.clone().unwrap_generic(Const::<LANES>, U1)[j];
+                values[nz] = (*eps).unwrap_generic(Const::<LANES>, U1)[j];
             }
         }
     }
