@@ -120,7 +120,10 @@ impl Airfoil for StationAirfoil<'_> {
 /// linearization's derivative passes (at the point just evaluated) skip the bracketing and Brent
 /// iterations and only lift the roots. A miss solves afresh; the cache is a speed-up only.
 #[derive(Debug, Default)]
-struct RootCache(std::sync::Mutex<Vec<(Vec<f64>, Vec<Option<f64>>)>>);
+struct RootCache(std::sync::Mutex<Vec<RootEntry>>);
+
+/// One operating point's real inputs and its sections' roots.
+type RootEntry = (Vec<f64>, Vec<Option<f64>>);
 
 impl Clone for RootCache {
     fn clone(&self) -> Self {
