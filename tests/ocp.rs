@@ -32,6 +32,29 @@ fn brachistochrone_under_every_transcription() {
     assert!((f - 1.8016031).abs() < 1e-6, "{f}");
 }
 
+/// `optimizer.linear_solver: faer` (faer's LDLᵀ without pivoting) reaches FERAL's optimum on
+/// the brachistochrone, trapezoidal at 100 nodes and Radau, in as many iterations to within two.
+#[test]
+fn the_faer_kkt_solver_reaches_ferals_optimum() {
+    for t in [
+        "phase.transcription={type: trapezoidal, segments: 100}",
+        "phase.transcription={type: radau, segments: 10, order: 3}",
+    ] {
+        let feral = common::run("ocp/brachistochrone.yaml", &[t]);
+        let faer = common::run(
+            "ocp/brachistochrone.yaml",
+            &[t, "optimizer.linear_solver=faer"],
+        );
+        assert_eq!(faer.status, "converged", "{t}: {}", faer.message);
+        let (a, b) = (
+            feral.objective.unwrap().value,
+            faer.objective.unwrap().value,
+        );
+        assert!((a - b).abs() < 1e-8 * a, "{t}: {a} against {b}");
+        assert!(feral.iterations.abs_diff(faer.iterations) <= 2, "{t}");
+    }
+}
+
 #[test]
 fn the_time_series_has_one_row_per_node() {
     let mut p = common::load("ocp/brachistochrone.yaml", &[]).unwrap();

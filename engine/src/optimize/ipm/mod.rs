@@ -10,9 +10,10 @@
 //! engine's [`Status`].
 
 mod bridge;
+mod faer_kkt;
 mod settings;
 
-pub use settings::{HessianMode, IpmSettings};
+pub use settings::{HessianMode, IpmSettings, LinearSolver};
 
 use super::{IterationRecord, Optimizer, OptimizerError, Point, Status, StepOutcome};
 use crate::nlp::{Duals, Nlp};
@@ -202,6 +203,11 @@ impl Optimizer for Ipm {
         let has_hessian = bridge.has_hessian();
         let shared = Rc::new(RefCell::new(bridge));
         let mut app = IpoptApplication::new();
+        if self.settings.linear_solver == LinearSolver::Faer {
+            app.set_linear_backend_factory(Box::new(|_choice| {
+                Box::new(faer_kkt::FaerLdlt::new(Default::default()))
+            }));
+        }
         let setup = app
             .initialize()
             .map_err(|e| format!("ipm: the solver did not initialize: {e:?}"))

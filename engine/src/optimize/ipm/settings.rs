@@ -17,6 +17,18 @@ pub enum HessianMode {
     LimitedMemory,
 }
 
+/// The sparse symmetric solver of the KKT systems.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum LinearSolver {
+    /// pounce's FERAL: a pivoting multifrontal LDLᵀ, robust on any KKT system.
+    #[default]
+    Feral,
+    /// faer's sparse LDLᵀ behind a KKT-aware ordering, without pivoting: 3–4.5× faster per
+    /// factorization on collocation problems, its inertia checked rather than guaranteed.
+    Faer,
+}
+
 /// Settings of [`Ipm`](super::Ipm). Every field has a default; unknown keys are rejected.
 #[derive(Clone, Debug, PartialEq, Deserialize, Serialize, JsonSchema)]
 #[serde(default, deny_unknown_fields)]
@@ -29,6 +41,8 @@ pub struct IpmSettings {
     pub constraint_tolerance: f64,
     /// Hessian source.
     pub hessian: HessianMode,
+    /// The KKT systems' linear solver.
+    pub linear_solver: LinearSolver,
     /// Barrier update: `monotone` (Fiacco–McCormick) or `adaptive`.
     pub mu_strategy: String,
     /// Start from the problem's multipliers when it keeps them (IPOPT's `warm_start_init_point`).
@@ -48,6 +62,7 @@ impl Default for IpmSettings {
             tolerance: 1e-8,
             constraint_tolerance: 1e-8,
             hessian: HessianMode::Auto,
+            linear_solver: LinearSolver::Feral,
             mu_strategy: "monotone".into(),
             warm_start: false,
             print_level: 0,

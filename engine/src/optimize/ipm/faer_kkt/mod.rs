@@ -1,0 +1,840 @@
+//! `linear_solver: faer`: the interior point's KKT systems factored by faer's sparse LDLᵀ, as a
+//! pounce linear-solver backend (`SparseSymLinearSolverInterface`).
+//!
+//! Why written here: pounce's own backend (FERAL) is a general pivoting multifrontal solver and
+//! takes 3–4.5× longer per factorization on collocation KKT systems, and no crate offers an
+//! inertia-revealing sparse LDLᵀ behind pounce's interface. faer does the symbolic and numeric
+//! factorization; this module is the adapter: the matrix layout, an ordering that pairs each
+//! multiplier row with a variable (`ordering`), the inertia count, near-zero pivots, and
+//! refinement. It does not pivot, so its inertia is validated (against dense Bunch–Kaufman in
+//! the tests, and by pounce's own inertia correction) rather than guaranteed: it is opt-in.
+//!
+//! # Data layout
+//! pounce hands a CSR-0 *upper* triangle (`EMatrixFormat::CsrFormat0Offset`):
+//! `ia` are `dim+1` row pointers, `ja` column indices `>= row`, sorted and
+//! de-duplicated (pounce's `TripletToCsrConverter` sums the duplicate triplets
+//! of its lower-triangle 1-based triplet matrix into the compressed values).
+//! Read column-wise, the same arrays are a CSC *lower* triangle, which is
+//! exactly what faer's symbolic/numeric Cholesky take with `Side::Lower`. So
+//! `values_array_mut` *is* faer's value array: no conversion per factorization.
+//!
+//! # Numerics
+//! faer's sparse LDLᵀ does not pivot. A KKT matrix
+//! `[W+Σ+δw I, Jᵀ; J, −δc I]` (pounce order x, s, c, d) has zero or tiny
+//! diagonal entries, and a fill-reducing ordering can put a constraint row in
+//! front of all of its variables, giving a structurally zero pivot. faer's
+//! dynamic regularization takes an expected sign per pivot; a pivot that is
+//! `<= eps` where `+` is expected (or `>= -eps` where `-` is expected) is set
+//! to `±delta`. We
+//! 1. set the signs from pounce's inertia target: the last
+//!    `number_of_neg_evals` rows (c and d multipliers) are `-`, the rest `+`;
+//! 2. after the factorization, recover for *every* pivot the value it had
+//!    before regularization, `d_k = a_kk − Σ_{j<k} L_kj² D_j` (one pass over
+//!    L), so every regularized pivot is found exactly (faer's own counter
+//!    misses `-` corrections in the dense supernodal kernel);
+//! 3. classify a regularized pivot as *tiny* (`|d_k| <= eps`, a near-zero
+//!    pivot: harmless static-pivot perturbation of size `<= eps + delta`) or
+//!    *flipped* (a pivot of the wrong sign and significant size: the matrix has
+//!    the wrong inertia). The inertia reported is that of D with every flipped
+//!    pivot given back its original sign;
+//! 4. solve with iterative refinement against the *unregularized* matrix and
+//!    return `Singular` when the backward error stays above `accept_tol`.
+
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, CholeskySymbolicParams, LdltRef, SymbolicCholesky,
+    SymbolicCholeskyRaw, SymmetricOrdering,
+};
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Par, Side};
+use pounce_common::types::{Index, Number};
+use pounce_linsol::{EMatrixFormat, ESymSolverStatus, SparseSymLinearSolverInterface};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::time::Instant;
+
+mod ordering;
+#[cfg(test)]
+mod tests;
+
+pub use ordering::kkt_pair_ordering;
+
+/// Fill-reducing ordering used at symbolic time (AMD and identity for tests and diagnosis).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(not(test), allow(dead_code))]
+pub enum OrderingKind {
+    /// faer's AMD on the whole KKT pattern.
+    Amd,
+    /// No reordering (debugging only).
+    Identity,
+    /// [`kkt_pair_ordering`]: AMD on the graph with each multiplier row
+    /// merged with a matched primal variable.
+    KktPairs,
+}
+
+/// Simplicial vs supernodal numeric factorization (forced kinds for tests and diagnosis).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(not(test), allow(dead_code))]
+pub enum FactorKind {
+    /// faer's flop-ratio heuristic.
+    Auto,
+    Simplicial,
+    Supernodal,
+}
+
+/// Tuning knobs. Defaults are what the benchmark measured.
+#[derive(Debug, Clone)]
+pub struct FaerLdltOptions {
+    pub ordering: OrderingKind,
+    pub factor: FactorKind,
+    /// Pivot threshold: a pivot with `|d| <= pivot_eps` (or of the wrong
+    /// sign) is regularized. Absolute.
+    pub pivot_eps: f64,
+    /// Value a regularized pivot is replaced with (with the expected sign).
+    pub pivot_delta: f64,
+    /// Maximum number of refinement steps per right-hand side.
+    pub max_refine: usize,
+    /// Stop refining when the normwise backward error
+    /// `‖b−Kx‖∞ / (‖K‖∞‖x‖∞ + ‖b‖∞)` is below this.
+    pub refine_tol: f64,
+    /// After a fresh factorization, report `Singular` when the backward
+    /// error of any right-hand side is still above this.
+    pub accept_tol: f64,
+    /// Report `Singular` as soon as a tiny pivot had to be regularized
+    /// (instead of relying on refinement).
+    pub singular_on_tiny_pivot: bool,
+    /// Pass the expected pivot signs (last `number_of_neg_evals` rows
+    /// negative) to faer, which then also *flips* wrong-signed pivots.
+    /// Off by default: without pivoting, a KKT pivot of the "wrong" sign is
+    /// legitimate (only the total count is an invariant), and flipping it
+    /// factors a different matrix.
+    pub sign_regularization: bool,
+    /// Print one line per factorization to stderr.
+    pub verbose: bool,
+}
+
+impl Default for FaerLdltOptions {
+    fn default() -> Self {
+        Self {
+            ordering: OrderingKind::KktPairs,
+            factor: FactorKind::Auto,
+            pivot_eps: 1e-12,
+            pivot_delta: 1e-8,
+            max_refine: 10,
+            refine_tol: 1e-15,
+            accept_tol: 1e-9,
+            singular_on_tiny_pivot: false,
+            sign_regularization: false,
+            verbose: false,
+        }
+    }
+}
+
+/// Counters of one backend (for diagnosis).
+#[derive(Debug, Clone, Default)]
+pub struct FaerLdltStats {
+    pub symbolic: usize,
+    pub symbolic_secs: f64,
+    pub factorizations: usize,
+    pub factor_secs: f64,
+    pub solves: usize,
+    pub solve_secs: f64,
+    pub refine_steps: usize,
+    /// factorizations that needed at least one tiny-pivot regularization
+    pub factors_with_tiny: usize,
+    pub tiny_pivots: usize,
+    pub flipped_pivots: usize,
+    pub wrong_inertia: usize,
+    pub singular: usize,
+    pub fatal: usize,
+    pub max_berr_accepted: f64,
+    pub supernodal: bool,
+    pub dim: usize,
+    pub l_nnz: usize,
+    pub a_nnz: usize,
+}
+
+/// Sparse symmetric indefinite backend on faer's LDLᵀ. See the module docs.
+pub struct FaerLdlt {
+    opts: FaerLdltOptions,
+    dim: usize,
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+    values: Vec<f64>,
+    /// position of the diagonal entry of each column in `values`
+    diag_pos: Vec<usize>,
+    symbolic: Option<SymbolicCholesky<usize>>,
+    fwd: Vec<usize>,
+    l_values: Vec<f64>,
+    mem: Option<MemBuffer>,
+    signs: Vec<i8>,
+    n_neg_structural: usize,
+    n_neg_known: Option<usize>,
+    neg_evals: usize,
+    have_factor: bool,
+    /// multiplier-row count the current ordering was built for
+    order_split: usize,
+    structure_ok: bool,
+    k_row_abs: Vec<f64>,
+    k_norm: f64,
+    // work
+    rec: Vec<f64>,
+    absrec: Vec<f64>,
+    piv: Vec<f64>,
+    work_x: Vec<f64>,
+    work_r: Vec<f64>,
+    work_best: Vec<f64>,
+    local: FaerLdltStats,
+}
+
+impl std::fmt::Debug for FaerLdlt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FaerLdlt")
+            .field("dim", &self.dim)
+            .field("nnz", &self.values.len())
+            .field("neg_evals", &self.neg_evals)
+            .finish()
+    }
+}
+
+const NONE: usize = usize::MAX;
+
+impl FaerLdlt {
+    pub fn new(opts: FaerLdltOptions) -> Self {
+        Self {
+            opts,
+            dim: 0,
+            col_ptr: vec![0],
+            row_idx: Vec::new(),
+            values: Vec::new(),
+            diag_pos: Vec::new(),
+            symbolic: None,
+            fwd: Vec::new(),
+            l_values: Vec::new(),
+            mem: None,
+            signs: Vec::new(),
+            n_neg_structural: 0,
+            n_neg_known: None,
+            neg_evals: 0,
+            have_factor: false,
+            order_split: 0,
+            structure_ok: false,
+            k_row_abs: Vec::new(),
+            k_norm: 0.0,
+            rec: Vec::new(),
+            absrec: Vec::new(),
+            piv: Vec::new(),
+            work_x: Vec::new(),
+            work_r: Vec::new(),
+            work_best: Vec::new(),
+            local: FaerLdltStats::default(),
+        }
+    }
+
+    fn bump<F: Fn(&mut FaerLdltStats)>(&mut self, f: F) {
+        f(&mut self.local);
+    }
+
+    fn fail_structure(&mut self) -> ESymSolverStatus {
+        self.structure_ok = false;
+        self.symbolic = None;
+        self.have_factor = false;
+        self.bump(|s| s.fatal += 1);
+        ESymSolverStatus::FatalError
+    }
+
+    /// Factor the current `values`. Returns the status to report.
+    fn factor(&mut self, check_neg_evals: bool, number_of_neg_evals: Index) -> ESymSolverStatus {
+        self.have_factor = false;
+        let n = self.dim;
+        let t0 = Instant::now();
+
+        // --- value sanity and norms ----------------------------------------
+        self.k_row_abs.iter_mut().for_each(|v| *v = 0.0);
+        for j in 0..n {
+            for p in self.col_ptr[j]..self.col_ptr[j + 1] {
+                let v = self.values[p];
+                if !v.is_finite() {
+                    self.bump(|s| s.fatal += 1);
+                    return ESymSolverStatus::FatalError;
+                }
+                let i = self.row_idx[p];
+                self.k_row_abs[i] += v.abs();
+                if i != j {
+                    self.k_row_abs[j] += v.abs();
+                }
+            }
+        }
+        self.k_norm = self.k_row_abs.iter().cloned().fold(0.0, f64::max);
+
+        // --- expected signs ------------------------------------------------
+        let n_neg = if check_neg_evals {
+            let k = (number_of_neg_evals.max(0) as usize).min(n);
+            self.n_neg_known = Some(k);
+            if self.opts.ordering == OrderingKind::KktPairs && k != self.order_split {
+                // the caller's inertia target disagrees with the structural
+                // split the pairing was built for: redo the analysis
+                if self.build_symbolic() != ESymSolverStatus::Success {
+                    return ESymSolverStatus::FatalError;
+                }
+            }
+            k
+        } else {
+            self.n_neg_known.unwrap_or(self.n_neg_structural)
+        };
+        for (i, s) in self.signs.iter_mut().enumerate() {
+            *s = if i + n_neg < n { 1 } else { -1 };
+        }
+
+        // --- numeric factorization -----------------------------------------
+        let (Some(symbolic), Some(mut mem)) = (self.symbolic.take(), self.mem.take()) else {
+            self.bump(|s| s.fatal += 1);
+            return ESymSolverStatus::FatalError;
+        };
+        let st = self.factor_with(&symbolic, &mut mem, t0, check_neg_evals, n_neg);
+        self.symbolic = Some(symbolic);
+        self.mem = Some(mem);
+        st
+    }
+
+    fn factor_with(
+        &mut self,
+        symbolic: &SymbolicCholesky<usize>,
+        mem: &mut MemBuffer,
+        t0: Instant,
+        check_neg_evals: bool,
+        n_neg: usize,
+    ) -> ESymSolverStatus {
+        let n = self.dim;
+        let eps = self.opts.pivot_eps;
+        let delta = self.opts.pivot_delta;
+        let col_ptr = &self.col_ptr;
+        let row_idx = &self.row_idx;
+        let values = &self.values;
+        let signs = &self.signs;
+        let use_signs = self.opts.sign_regularization;
+        let l_values = &mut self.l_values;
+        let res = catch_unwind(AssertUnwindSafe(|| {
+            let a = SparseColMatRef::new(
+                SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx),
+                values,
+            );
+            let reg = LdltRegularization {
+                dynamic_regularization_signs: if use_signs { Some(signs) } else { None },
+                dynamic_regularization_delta: delta,
+                dynamic_regularization_epsilon: eps,
+            };
+            symbolic
+                .factorize_numeric_ldlt(
+                    l_values,
+                    a,
+                    Side::Lower,
+                    reg,
+                    Par::Seq,
+                    MemStack::new(mem),
+                    Default::default(),
+                )
+                .map(|_| ())
+        }));
+        let elapsed = t0.elapsed().as_secs_f64();
+        match res {
+            Err(_) => {
+                self.bump(|s| {
+                    s.fatal += 1;
+                    s.factorizations += 1;
+                    s.factor_secs += elapsed;
+                });
+                return ESymSolverStatus::FatalError;
+            }
+            Ok(Err(_zero_pivot)) => {
+                self.bump(|s| {
+                    s.singular += 1;
+                    s.factorizations += 1;
+                    s.factor_secs += elapsed;
+                });
+                return ESymSolverStatus::Singular;
+            }
+            Ok(Ok(())) => {}
+        }
+
+        // --- pivot analysis: D, and each pivot's value before regularization
+        self.rec.iter_mut().for_each(|v| *v = 0.0);
+        self.absrec.iter_mut().for_each(|v| *v = 0.0);
+        let lv = &self.l_values;
+        let rec = &mut self.rec;
+        let absrec = &mut self.absrec;
+        let piv = &mut self.piv;
+        let mut finite = true;
+        match symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(s) => {
+                let cp = s.col_ptr();
+                let ri = s.row_idx();
+                for j in 0..n {
+                    let start = cp[j];
+                    let end = cp[j + 1];
+                    let dj = lv[start];
+                    piv[j] = dj;
+                    for p in start + 1..end {
+                        let l = lv[p];
+                        let i = ri[p];
+                        let t = l * l;
+                        rec[i] += t * dj;
+                        absrec[i] += t * dj.abs();
+                    }
+                }
+            }
+            SymbolicCholeskyRaw::Supernodal(s) => {
+                let cpv = s.col_ptr_for_val();
+                for sn in 0..s.n_supernodes() {
+                    let sref = s.supernode(sn);
+                    let start = sref.start();
+                    let pattern = sref.pattern();
+                    let end = s.supernode_end()[sn];
+                    let ncols = end - start;
+                    let nrows = ncols + pattern.len();
+                    let block = &lv[cpv[sn]..cpv[sn + 1]];
+                    for jj in 0..ncols {
+                        let col = &block[jj * nrows..(jj + 1) * nrows];
+                        let dj = col[jj];
+                        piv[start + jj] = dj;
+                        for ii in jj + 1..ncols {
+                            let l = col[ii];
+                            let t = l * l;
+                            rec[start + ii] += t * dj;
+                            absrec[start + ii] += t * dj.abs();
+                        }
+                        for (pp, &i) in pattern.iter().enumerate() {
+                            let l = col[ncols + pp];
+                            let t = l * l;
+                            rec[i] += t * dj;
+                            absrec[i] += t * dj.abs();
+                        }
+                    }
+                }
+            }
+        }
+        let mut neg = 0usize;
+        let mut tiny = 0usize;
+        let mut flipped = 0usize;
+        for k in 0..n {
+            let d = piv[k];
+            if !d.is_finite() || d == 0.0 {
+                finite = false;
+                break;
+            }
+            if d.abs() == delta {
+                // regularized: value before = a_kk - Σ_{j<k} L_kj² D_j
+                let orig = self.fwd[k];
+                let akk = if self.diag_pos[orig] == NONE {
+                    0.0
+                } else {
+                    self.values[self.diag_pos[orig]]
+                };
+                let before = akk - rec[k];
+                let slack = eps + 1e-13 * absrec[k];
+                // without sign regularization faer only touches |d| <= eps,
+                // so a regularized pivot is tiny by construction (the
+                // recovered value only differs by roundoff)
+                if !self.opts.sign_regularization || before.abs() <= slack {
+                    tiny += 1;
+                    if d < 0.0 {
+                        neg += 1;
+                    }
+                } else {
+                    flipped += 1;
+                    if before < 0.0 {
+                        neg += 1;
+                    }
+                }
+            } else if d < 0.0 {
+                neg += 1;
+            }
+        }
+        let elapsed = t0.elapsed().as_secs_f64();
+        self.bump(|s| {
+            s.factorizations += 1;
+            s.factor_secs += elapsed;
+            s.tiny_pivots += tiny;
+            s.flipped_pivots += flipped;
+            if tiny > 0 {
+                s.factors_with_tiny += 1;
+            }
+        });
+        if !finite {
+            self.bump(|s| s.singular += 1);
+            return ESymSolverStatus::Singular;
+        }
+        self.neg_evals = neg;
+        if self.opts.verbose {
+            eprintln!(
+                "[faerkkt] n={n} expected_neg={n_neg} neg={neg} tiny={tiny} flipped={flipped} check={check_neg_evals} t={:.3}ms",
+                elapsed * 1e3
+            );
+        }
+        if check_neg_evals && neg != n_neg {
+            self.bump(|s| s.wrong_inertia += 1);
+            return ESymSolverStatus::WrongInertia;
+        }
+        if tiny > 0 && self.opts.singular_on_tiny_pivot {
+            self.bump(|s| s.singular += 1);
+            return ESymSolverStatus::Singular;
+        }
+        self.have_factor = true;
+        ESymSolverStatus::Success
+    }
+
+    /// Symbolic analysis (ordering + structure of L) for the stored pattern.
+    fn build_symbolic(&mut self) -> ESymSolverStatus {
+        let n = self.dim;
+        let nnz = self.values.len();
+        self.symbolic = None;
+        self.mem = None;
+        self.have_factor = false;
+        let t0 = Instant::now();
+        let threshold = match self.opts.factor {
+            FactorKind::Auto => SupernodalThreshold::AUTO,
+            FactorKind::Simplicial => SupernodalThreshold::FORCE_SIMPLICIAL,
+            FactorKind::Supernodal => SupernodalThreshold::FORCE_SUPERNODAL,
+        };
+        let ordering = self.opts.ordering;
+        let n_neg_for_order = self.n_neg_known.unwrap_or(self.n_neg_structural);
+        self.order_split = n_neg_for_order;
+        let col_ptr = &self.col_ptr;
+        let row_idx = &self.row_idx;
+        let res = catch_unwind(AssertUnwindSafe(|| {
+            let a = SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx);
+            let params = CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: threshold,
+                ..Default::default()
+            };
+            match ordering {
+                OrderingKind::Amd => {
+                    factorize_symbolic_cholesky(a, Side::Lower, SymmetricOrdering::Amd, params).ok()
+                }
+                OrderingKind::Identity => {
+                    factorize_symbolic_cholesky(a, Side::Lower, SymmetricOrdering::Identity, params)
+                        .ok()
+                }
+                OrderingKind::KktPairs => {
+                    let fwd = kkt_pair_ordering(n, col_ptr, row_idx, n_neg_for_order)?;
+                    let mut inv = vec![0usize; n];
+                    for (k, &i) in fwd.iter().enumerate() {
+                        inv[i] = k;
+                    }
+                    let perm = faer::perm::PermRef::new_checked(&fwd, &inv, n);
+                    factorize_symbolic_cholesky(
+                        a,
+                        Side::Lower,
+                        SymmetricOrdering::Custom(perm),
+                        params,
+                    )
+                    .ok()
+                }
+            }
+        }));
+        let symbolic = match res {
+            Ok(Some(s)) => s,
+            _ => return self.fail_structure(),
+        };
+        let req = StackReq::any_of(&[
+            symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
+        ]);
+        let Ok(mem) = MemBuffer::try_new(req) else {
+            return self.fail_structure();
+        };
+        self.fwd = match symbolic.perm() {
+            Some(p) => p.arrays().0.to_vec(),
+            None => (0..n).collect(),
+        };
+        self.l_values = vec![0.0; symbolic.len_val()];
+        let supernodal = matches!(symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_));
+        let l_nnz = symbolic.len_val();
+        self.symbolic = Some(symbolic);
+        self.mem = Some(mem);
+        let el = t0.elapsed().as_secs_f64();
+        self.bump(|s| {
+            s.symbolic += 1;
+            s.symbolic_secs += el;
+            s.supernodal = supernodal;
+            s.dim = n;
+            s.l_nnz = l_nnz;
+            s.a_nnz = nnz;
+        });
+        if self.opts.verbose {
+            eprintln!(
+                "[faerkkt] symbolic n={n} nnz={nnz} supernodal={supernodal} L_len={l_nnz} t={:.3}ms structural_neg={}",
+                el * 1e3,
+                self.n_neg_structural
+            );
+        }
+        ESymSolverStatus::Success
+    }
+
+    /// `y = K x` (K symmetric, lower CSC).
+    fn matvec(&self, x: &[f64], y: &mut [f64]) {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        for j in 0..self.dim {
+            let xj = x[j];
+            let mut acc = 0.0;
+            for p in self.col_ptr[j]..self.col_ptr[j + 1] {
+                let i = self.row_idx[p];
+                let a = self.values[p];
+                y[i] += a * xj;
+                if i != j {
+                    acc += a * x[i];
+                }
+            }
+            y[j] += acc;
+        }
+    }
+
+    fn raw_solve(&mut self, x: &mut [f64]) -> bool {
+        let n = self.dim;
+        let (Some(symbolic), Some(mem)) = (self.symbolic.as_ref(), self.mem.as_mut()) else {
+            return false;
+        };
+        let lv = &self.l_values;
+        catch_unwind(AssertUnwindSafe(|| {
+            let ldlt = LdltRef::new(symbolic, lv);
+            ldlt.solve_in_place_with_conj(
+                Conj::No,
+                MatMut::from_column_major_slice_mut(x, n, 1),
+                Par::Seq,
+                MemStack::new(mem),
+            );
+        }))
+        .is_ok()
+    }
+
+    /// Solve one column in place with refinement; returns the backward error
+    /// (or `None` when the solve itself failed).
+    fn solve_column(&mut self, b: &mut [f64]) -> Option<f64> {
+        let n = self.dim;
+        let mut x = std::mem::take(&mut self.work_x);
+        let mut r = std::mem::take(&mut self.work_r);
+        let mut best = std::mem::take(&mut self.work_best);
+        x.copy_from_slice(b);
+        let bnorm = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut ok = self.raw_solve(&mut x);
+        let mut best_berr = f64::INFINITY;
+        let mut steps = 0usize;
+        if ok {
+            loop {
+                if x.iter().any(|v| !v.is_finite()) {
+                    break;
+                }
+                self.matvec(&x, &mut r);
+                let mut rn = 0.0f64;
+                for i in 0..n {
+                    r[i] = b[i] - r[i];
+                    rn = rn.max(r[i].abs());
+                }
+                let xn = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let denom = self.k_norm * xn + bnorm;
+                let berr = if denom > 0.0 { rn / denom } else { 0.0 };
+                if berr < best_berr {
+                    best_berr = berr;
+                    best.copy_from_slice(&x);
+                } else if berr > 0.5 * best_berr && steps > 0 {
+                    // stagnation / divergence
+                    break;
+                }
+                if berr <= self.opts.refine_tol || steps >= self.opts.max_refine {
+                    break;
+                }
+                if !self.raw_solve(&mut r) {
+                    ok = false;
+                    break;
+                }
+                for i in 0..n {
+                    x[i] += r[i];
+                }
+                steps += 1;
+            }
+        }
+        if best_berr.is_finite() {
+            b.copy_from_slice(&best);
+        } else {
+            ok = false;
+        }
+        self.work_x = x;
+        self.work_r = r;
+        self.work_best = best;
+        self.bump(|s| s.refine_steps += steps);
+        if ok {
+            Some(best_berr)
+        } else {
+            None
+        }
+    }
+}
+
+impl SparseSymLinearSolverInterface for FaerLdlt {
+    fn initialize_structure(
+        &mut self,
+        dim: Index,
+        nonzeros: Index,
+        ia: &[Index],
+        ja: &[Index],
+    ) -> ESymSolverStatus {
+        self.symbolic = None;
+        self.mem = None;
+        self.have_factor = false;
+        self.n_neg_known = None;
+        self.structure_ok = false;
+        if dim < 0 || nonzeros < 0 {
+            return self.fail_structure();
+        }
+        let n = dim as usize;
+        let nnz = nonzeros as usize;
+        if ia.len() < n + 1 || ja.len() < nnz || ia[0] != 0 || ia[n] as usize != nnz {
+            return self.fail_structure();
+        }
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut row_idx = Vec::with_capacity(nnz);
+        let mut diag_pos = vec![NONE; n];
+        let mut last_coupled = None::<usize>;
+        col_ptr.push(0usize);
+        for j in 0..n {
+            let (s, e) = (ia[j], ia[j + 1]);
+            if s < 0 || e < s || e as usize > nnz {
+                return self.fail_structure();
+            }
+            let mut prev: Option<usize> = None;
+            for (p, &i) in ja.iter().enumerate().take(e as usize).skip(s as usize) {
+                if i < j as Index || i as usize >= n {
+                    return self.fail_structure();
+                }
+                let i = i as usize;
+                if let Some(q) = prev {
+                    if i <= q {
+                        return self.fail_structure();
+                    }
+                }
+                prev = Some(i);
+                if i == j {
+                    diag_pos[j] = p;
+                } else {
+                    last_coupled = Some(j);
+                }
+                row_idx.push(i);
+            }
+            col_ptr.push(e as usize);
+        }
+        self.n_neg_structural = match last_coupled {
+            Some(j) => n - (j + 1),
+            None => 0,
+        };
+        self.dim = n;
+        self.col_ptr = col_ptr;
+        self.row_idx = row_idx;
+        self.diag_pos = diag_pos;
+        self.values = vec![0.0; nnz];
+        self.signs = vec![1; n];
+        self.k_row_abs = vec![0.0; n];
+        self.rec = vec![0.0; n];
+        self.absrec = vec![0.0; n];
+        self.piv = vec![0.0; n];
+        self.work_x = vec![0.0; n];
+        self.work_r = vec![0.0; n];
+        self.work_best = vec![0.0; n];
+        self.structure_ok = true;
+        if n == 0 {
+            return ESymSolverStatus::Success;
+        }
+        self.build_symbolic()
+    }
+
+    fn values_array_mut(&mut self) -> &mut [Number] {
+        &mut self.values
+    }
+
+    fn multi_solve(
+        &mut self,
+        new_matrix: bool,
+        _ia: &[Index],
+        _ja: &[Index],
+        nrhs: Index,
+        rhs_vals: &mut [Number],
+        check_neg_evals: bool,
+        number_of_neg_evals: Index,
+    ) -> ESymSolverStatus {
+        let n = self.dim;
+        if !self.structure_ok {
+            self.bump(|s| s.fatal += 1);
+            return ESymSolverStatus::FatalError;
+        }
+        if n == 0 {
+            self.neg_evals = 0;
+            return ESymSolverStatus::Success;
+        }
+        if self.symbolic.is_none() {
+            self.bump(|s| s.fatal += 1);
+            return ESymSolverStatus::FatalError;
+        }
+        let nrhs = nrhs.max(0) as usize;
+        if rhs_vals.len() < n * nrhs {
+            self.bump(|s| s.fatal += 1);
+            return ESymSolverStatus::FatalError;
+        }
+        if new_matrix {
+            let st = self.factor(check_neg_evals, number_of_neg_evals);
+            if st != ESymSolverStatus::Success {
+                return st;
+            }
+        } else if !self.have_factor {
+            self.bump(|s| s.fatal += 1);
+            return ESymSolverStatus::FatalError;
+        }
+        let t0 = Instant::now();
+        let mut worst = 0.0f64;
+        let mut failed = false;
+        for c in 0..nrhs {
+            match self.solve_column(&mut rhs_vals[c * n..(c + 1) * n]) {
+                Some(b) => worst = worst.max(b),
+                None => failed = true,
+            }
+        }
+        let el = t0.elapsed().as_secs_f64();
+        self.bump(|s| {
+            s.solves += nrhs;
+            s.solve_secs += el;
+        });
+        if failed || (new_matrix && worst > self.opts.accept_tol) {
+            if self.opts.verbose {
+                eprintln!("[faerkkt] solve rejected: berr={worst:e} failed={failed}");
+            }
+            self.have_factor = false;
+            self.bump(|s| s.singular += 1);
+            return ESymSolverStatus::Singular;
+        }
+        self.bump(|s| s.max_berr_accepted = s.max_berr_accepted.max(worst));
+        ESymSolverStatus::Success
+    }
+
+    fn number_of_neg_evals(&self) -> Index {
+        self.neg_evals as Index
+    }
+
+    fn increase_quality(&mut self) -> bool {
+        false
+    }
+
+    fn provides_inertia(&self) -> bool {
+        true
+    }
+
+    fn multi_solve_matches_single_solve(&self, _nrhs: usize) -> bool {
+        true
+    }
+
+    fn matrix_format(&self) -> EMatrixFormat {
+        EMatrixFormat::CsrFormat0Offset
+    }
+
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        Some(self)
+    }
+}

@@ -1,0 +1,312 @@
+//! The backend against dense Bunch–Kaufman on small KKT matrices with known inertia.
+
+use super::{FactorKind, FaerLdlt, FaerLdltOptions, OrderingKind};
+use faer::{Mat, Side};
+use pounce_linsol::{ESymSolverStatus, SparseSymLinearSolverInterface, TSymLinearSolver};
+
+/// Dense symmetric matrix -> CSR-0 upper (= CSC lower) arrays, keeping the
+/// full diagonal (as pounce's KKT always does).
+fn to_csr_upper(a: &Mat<f64>) -> (Vec<i32>, Vec<i32>, Vec<f64>) {
+    let n = a.nrows();
+    let mut ia = vec![0i32];
+    let mut ja = Vec::new();
+    let mut v = Vec::new();
+    for i in 0..n {
+        for j in i..n {
+            if i == j || a[(i, j)] != 0.0 {
+                ja.push(j as i32);
+                v.push(a[(i, j)]);
+            }
+        }
+        ia.push(ja.len() as i32);
+    }
+    (ia, ja, v)
+}
+
+fn dense_inertia_neg(a: &Mat<f64>) -> usize {
+    let f = a.lblt(Side::Lower);
+    let d = f.B_diag();
+    let s = f.B_subdiag();
+    let n = a.nrows();
+    let mut neg = 0;
+    let mut i = 0;
+    while i < n {
+        if i + 1 < n && s[i] != 0.0 {
+            let det = d[i] * d[i + 1] - s[i] * s[i];
+            if det < 0.0 {
+                neg += 1
+            } else if d[i] + d[i + 1] < 0.0 {
+                neg += 2
+            }
+            i += 2;
+        } else {
+            if d[i] < 0.0 {
+                neg += 1
+            }
+            i += 1;
+        }
+    }
+    neg
+}
+
+fn matvec(a: &Mat<f64>, x: &[f64]) -> Vec<f64> {
+    (0..a.nrows())
+        .map(|i| (0..a.ncols()).map(|j| a[(i, j)] * x[j]).sum())
+        .collect()
+}
+
+/// Factor + solve through the trait, return (status, neg, solution).
+fn solve(
+    a: &Mat<f64>,
+    b: &[f64],
+    n_neg: i32,
+    opts: FaerLdltOptions,
+) -> (ESymSolverStatus, i32, Vec<f64>) {
+    let (ia, ja, v) = to_csr_upper(a);
+    let mut s = FaerLdlt::new(opts);
+    assert_eq!(
+        s.initialize_structure(a.nrows() as i32, ja.len() as i32, &ia, &ja),
+        ESymSolverStatus::Success
+    );
+    s.values_array_mut().copy_from_slice(&v);
+    let mut x = b.to_vec();
+    let st = s.multi_solve(true, &ia, &ja, 1, &mut x, true, n_neg);
+    (st, s.number_of_neg_evals(), x)
+}
+
+fn rel_err(x: &[f64], y: &[f64]) -> f64 {
+    let d = x
+        .iter()
+        .zip(y)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let s = y.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    d / s.max(1e-300)
+}
+
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+}
+
+fn all_variants() -> Vec<FaerLdltOptions> {
+    let mut v = Vec::new();
+    for ordering in [OrderingKind::KktPairs, OrderingKind::Amd] {
+        for factor in [FactorKind::Simplicial, FactorKind::Supernodal] {
+            v.push(FaerLdltOptions {
+                ordering,
+                factor,
+                ..Default::default()
+            });
+        }
+    }
+    v
+}
+
+#[test]
+fn saddle_2x2() {
+    let a = Mat::from_fn(2, 2, |i, j| [[2.0, 1.0], [1.0, 0.0]][i][j]);
+    for o in all_variants() {
+        let (st, neg, x) = solve(&a, &[3.0, 1.0], 1, o.clone());
+        assert_eq!(st, ESymSolverStatus::Success);
+        assert_eq!(neg, 1);
+        assert!(rel_err(&x, &[1.0, 1.0]) < 1e-14, "{x:?}");
+        assert_eq!(
+            solve(&a, &[3.0, 1.0], 0, o.clone()).0,
+            ESymSolverStatus::WrongInertia
+        );
+        assert_eq!(
+            solve(&a, &[3.0, 1.0], 2, o).0,
+            ESymSolverStatus::WrongInertia
+        );
+    }
+}
+
+#[test]
+fn zero_diagonal_saddle_needs_regularized_pivot() {
+    // [[0,1],[1,0]]: every ordering meets an exactly zero first pivot
+    let a = Mat::from_fn(2, 2, |i, j| if i != j { 1.0 } else { 0.0 });
+    for o in all_variants() {
+        let (st, neg, x) = solve(&a, &[2.0, 5.0], 1, o);
+        assert_eq!(st, ESymSolverStatus::Success);
+        assert_eq!(neg, 1);
+        assert!(rel_err(&x, &[5.0, 2.0]) < 1e-12, "{x:?}");
+    }
+}
+
+fn random_kkt(n: usize, m: usize, seed: u64, shift: f64) -> Mat<f64> {
+    let mut r = Lcg(seed);
+    let g = Mat::from_fn(n, n, |_, _| r.next());
+    // H = G Gᵀ/n + I - shift·I  (SPD when shift = 0)
+    let mut h = Mat::<f64>::zeros(n, n);
+    for i in 0..n {
+        for j in 0..n {
+            let mut s = 0.0;
+            for k in 0..n {
+                s += g[(i, k)] * g[(j, k)];
+            }
+            h[(i, j)] = s / n as f64 + if i == j { 1.0 - shift } else { 0.0 };
+        }
+    }
+    let mut a = Mat::<f64>::zeros(n + m, n + m);
+    for i in 0..n {
+        for j in 0..n {
+            a[(i, j)] = h[(i, j)];
+        }
+    }
+    for i in 0..m {
+        for j in 0..n {
+            // sparse-ish full-rank J: diagonal-dominant band
+            let v = if j == i {
+                2.0 + r.next().abs()
+            } else if j == i + 1 || j + 3 == i + 5 {
+                r.next()
+            } else {
+                0.0
+            };
+            a[(n + i, j)] = v;
+            a[(j, n + i)] = v;
+        }
+    }
+    a
+}
+
+#[test]
+fn spd_h_full_rank_j() {
+    let (n, m) = (30, 10);
+    let a = random_kkt(n, m, 7, 0.0);
+    let x_true: Vec<f64> = (0..n + m).map(|i| (i as f64 * 0.37).sin()).collect();
+    let b = matvec(&a, &x_true);
+    assert_eq!(dense_inertia_neg(&a), m);
+    for o in all_variants() {
+        let (st, neg, x) = solve(&a, &b, m as i32, o.clone());
+        assert_eq!(st, ESymSolverStatus::Success);
+        assert_eq!(neg, m as i32);
+        assert!(rel_err(&x, &x_true) < 1e-12, "err {}", rel_err(&x, &x_true));
+        assert_eq!(
+            solve(&a, &b, m as i32 - 1, o.clone()).0,
+            ESymSolverStatus::WrongInertia
+        );
+        assert_eq!(
+            solve(&a, &b, m as i32 + 1, o).0,
+            ESymSolverStatus::WrongInertia
+        );
+    }
+}
+
+#[test]
+fn indefinite_h_inertia_matches_dense_bunch_kaufman() {
+    let (n, m) = (40, 12);
+    for seed in 1..6 {
+        let a = random_kkt(n, m, seed, 2.5);
+        let expected = dense_inertia_neg(&a);
+        assert!(
+            expected > m,
+            "test matrix should have extra negative eigenvalues"
+        );
+        let x_true: Vec<f64> = (0..n + m).map(|i| (i as f64 * 0.11).cos()).collect();
+        let b = matvec(&a, &x_true);
+        for o in all_variants() {
+            // asked with the IPOPT target m: wrong inertia, true count reported
+            let (st, neg, _) = solve(&a, &b, m as i32, o.clone());
+            assert_eq!(st, ESymSolverStatus::WrongInertia);
+            assert_eq!(neg as usize, expected);
+            // asked with the true count: solved
+            let (st, _, x) = solve(&a, &b, expected as i32, o);
+            assert_eq!(st, ESymSolverStatus::Success);
+            assert!(rel_err(&x, &x_true) < 1e-10, "err {}", rel_err(&x, &x_true));
+        }
+    }
+}
+
+#[test]
+fn rank_deficient_j_is_singular() {
+    // [[I, Jᵀ],[J, 0]] with two identical rows of J, inconsistent rhs
+    let n = 4;
+    let mut a = Mat::<f64>::zeros(n + 2, n + 2);
+    for i in 0..n {
+        a[(i, i)] = 1.0;
+    }
+    for r in 0..2 {
+        for j in 0..n {
+            a[(n + r, j)] = 1.0;
+            a[(j, n + r)] = 1.0;
+        }
+    }
+    let b = vec![0.0, 0.0, 0.0, 0.0, 1.0, -1.0];
+    // pounce treats `Singular` and `WrongInertia` with too few negative
+    // eigenvalues alike (perturb δc): either is a correct answer here.
+    for o in all_variants() {
+        let (st, neg, _) = solve(&a, &b, 2, o);
+        assert!(
+            st == ESymSolverStatus::Singular || (st == ESymSolverStatus::WrongInertia && neg < 2),
+            "{st:?} neg={neg}"
+        );
+    }
+}
+
+#[test]
+fn through_pounce_triplet_driver_with_duplicates() {
+    // pounce's TSymLinearSolver converts lower 1-based triplets (with
+    // duplicates, summed) into our CSR-0 upper layout.
+    // K = [[4, 1, 1],[1, 3, 0],[1, 0, 0]] given as triplets with the (1,1)
+    // entry split in two and the (3,1) entry split in two.
+    let airn = vec![1, 1, 2, 2, 3, 3, 3, 3];
+    let ajcn = vec![1, 1, 1, 2, 1, 1, 2, 3];
+    let vals = vec![3.0, 1.0, 1.0, 3.0, 0.25, 0.75, 0.0, 0.0];
+    let mut drv = TSymLinearSolver::new(Box::new(FaerLdlt::new(Default::default())), None, true);
+    assert_eq!(
+        drv.initialize_structure(3, &airn, &ajcn),
+        ESymSolverStatus::Success
+    );
+    let x_true = [1.0, -2.0, 0.5];
+    let k = [[4.0, 1.0, 1.0], [1.0, 3.0, 0.0], [1.0, 0.0, 0.0]];
+    let mut rhs: Vec<f64> = (0..3)
+        .map(|i| (0..3).map(|j| k[i][j] * x_true[j]).sum())
+        .collect();
+    assert_eq!(
+        drv.multi_solve(&vals, true, 1, &mut rhs, true, 1),
+        ESymSolverStatus::Success
+    );
+    assert!(rel_err(&rhs, &x_true) < 1e-14, "{rhs:?}");
+    // two right-hand sides, column by column, plus a resolve
+    let mut rhs2: Vec<f64> = vec![4.0, 1.0, 1.0, 1.0, 3.0, 0.0];
+    assert_eq!(
+        drv.multi_solve(&vals, false, 2, &mut rhs2, false, 0),
+        ESymSolverStatus::Success
+    );
+    assert!(
+        rel_err(&rhs2, &[1.0, 0.0, 0.0, 0.0, 1.0, 0.0]) < 1e-14,
+        "{rhs2:?}"
+    );
+}
+
+#[test]
+fn bad_structure_is_fatal_not_panic() {
+    let mut s = FaerLdlt::new(Default::default());
+    // column index below the row (not upper triangle)
+    let st = s.initialize_structure(2, 2, &[0, 1, 2], &[0, 0]);
+    assert_eq!(st, ESymSolverStatus::FatalError);
+    let mut rhs = vec![1.0, 1.0];
+    assert_eq!(
+        s.multi_solve(true, &[], &[], 1, &mut rhs, true, 1),
+        ESymSolverStatus::FatalError
+    );
+    // non-finite value
+    let mut s = FaerLdlt::new(Default::default());
+    assert_eq!(
+        s.initialize_structure(1, 1, &[0, 1], &[0]),
+        ESymSolverStatus::Success
+    );
+    s.values_array_mut()[0] = f64::NAN;
+    let mut rhs = vec![1.0];
+    assert_eq!(
+        s.multi_solve(true, &[], &[], 1, &mut rhs, false, 0),
+        ESymSolverStatus::FatalError
+    );
+}
