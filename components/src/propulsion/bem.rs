@@ -5,10 +5,10 @@
 //!
 //! Each node's inflow is the flight speed `V` at the propeller's angle to the flow `alpha` (the
 //! propeller sits in line with the wing, so the wing's angle of attack tilts it). The axial
-//! component `V cos α` drives the BEM; the in-plane component `V sin α` changes sign around the
-//! disk, so it averages out of the loads to first order and is left out (documented, not
-//! modelled). Reynolds and Mach numbers come from the node's density, viscosity and speed of
-//! sound.
+//! component `V cos α` drives the BEM, and the in-plane component `V sin α` reaches a blade at
+//! azimuth ψ as `V sin α cos ψ` added to its rotational speed. The loads are averaged over
+//! `azimuths` equally spaced blade positions (4 by default), as CCBlade does for a tilted rotor.
+//! Reynolds and Mach numbers come from the node's density, viscosity and speed of sound.
 //!
 //! The rotational correction (Du–Selig lift, Eggers drag) is evaluated once, at the reference
 //! geometry in the options, and held while an optimizer moves the chords: the usual practice
@@ -56,6 +56,10 @@ pub struct BemOptions {
     pub reference_tsr: f64,
     /// Blade aspect ratio for Viterna's `CDmax = 1.11 + 0.018 AR`.
     pub aspect_ratio: f64,
+    /// Azimuths the loads are averaged over when the propeller meets the flow at an angle
+    /// (`alpha`): 1 takes the axial component `V cos α` only; more add the in-plane component
+    /// `V sin α cos ψ` around the disk.
+    pub azimuths: usize,
 }
 
 impl Default for BemOptions {
@@ -76,6 +80,7 @@ impl Default for BemOptions {
             reference_tip: 0.9555,
             reference_tsr: 3.5,
             aspect_ratio: 4.1,
+            azimuths: 4,
         }
     }
 }
@@ -426,6 +431,65 @@ impl Bem {
         blade: &BladeGeometry<S>,
         flow: &Inflow<S>,
     ) -> Result<PropellerPoint<S>, String> {
+        let count = self.options.azimuths.max(1);
+        // at α = 0 every azimuth sees the same flow, and the average's first derivative in α is
+        // zero by symmetry, as the axial-only model's is
+        if count == 1 || flow.alpha.value() == 0.0 {
+            return self.operate_at(blade, flow, S::constant(0.0));
+        }
+        // the in-plane component V sin α, seen by the blade as V sin α cos ψ around the disk,
+        // averaged over `count` equally spaced azimuths (CCBlade's treatment of a tilted rotor)
+        let m = self.polars.len();
+        let mut mean = PropellerPoint {
+            thrust: S::constant(0.0),
+            torque: S::constant(0.0),
+            coefficients: propeller_coefficients(
+                S::constant(0.0),
+                S::constant(1.0),
+                flow.v,
+                flow.omega,
+                flow.rho,
+                &Rotor::propeller(S::constant(self.options.hub_radius), blade.tip, 1),
+            ),
+            np: vec![S::constant(0.0); m],
+            tp: vec![S::constant(0.0); m],
+        };
+        let weight = 1.0 / count as f64;
+        for j in 0..count {
+            let psi = 2.0 * std::f64::consts::PI * j as f64 / count as f64;
+            let in_plane = flow.v * flow.alpha.sin() * psi.cos();
+            let p = self.operate_at(blade, flow, in_plane)?;
+            mean.thrust += p.thrust * weight;
+            mean.torque += p.torque * weight;
+            for k in 0..m {
+                mean.np[k] += p.np[k] * weight;
+                mean.tp[k] += p.tp[k] * weight;
+            }
+        }
+        let rotor = Rotor::propeller(
+            S::constant(self.options.hub_radius),
+            blade.tip,
+            self.options.blades,
+        );
+        mean.coefficients = propeller_coefficients(
+            mean.thrust,
+            mean.torque,
+            flow.v,
+            flow.omega,
+            flow.rho,
+            &rotor,
+        );
+        Ok(mean)
+    }
+
+    /// The blade at one operating point with an extra in-plane inflow `in_plane` added to each
+    /// section's rotational speed.
+    fn operate_at<S: Scalar>(
+        &self,
+        blade: &BladeGeometry<S>,
+        flow: &Inflow<S>,
+        in_plane: S,
+    ) -> Result<PropellerPoint<S>, String> {
         let m = self.polars.len();
         let rotor = Rotor::propeller(
             S::constant(self.options.hub_radius),
@@ -449,7 +513,7 @@ impl Bem {
             .iter()
             .map(|s| OperatingPoint {
                 vx,
-                vy: omega * s.r,
+                vy: omega * s.r + in_plane,
                 rho: flow.rho,
                 pitch: S::constant(0.0),
                 mu: flow.mu,
@@ -472,6 +536,7 @@ impl Bem {
             flow.asound,
             flow.alpha,
             blade.tip,
+            in_plane,
         ]
         .iter()
         .chain(blade.r)
@@ -712,5 +777,54 @@ mod bad_input {
         assert!(e.contains("does not share the angle grid"), "{e}");
         let e = bad("/nonexistent/polar.csv".into());
         assert!(e.contains("polar_file `/nonexistent/polar.csv`"), "{e}");
+    }
+}
+
+#[cfg(test)]
+mod tilted_inflow {
+    use super::*;
+    use crate::testing::fd_check;
+
+    fn model(azimuths: usize) -> Box<dyn Discipline> {
+        let bem = Bem::new(BemOptions {
+            azimuths,
+            ..Default::default()
+        })
+        .unwrap();
+        Box::new(AutoDiff::explicit_on(bem, 1).unwrap())
+    }
+
+    fn inputs(alpha: f64) -> Vec<f64> {
+        let o = BemOptions::default();
+        let mut x = vec![30.0, 80.0, 0.1163, 1.42e-5, 295.1, alpha];
+        x.extend(&o.reference_r);
+        x.extend(&o.reference_chord);
+        x.extend(TABLE_4_TWIST_DEG.iter().map(|d| d.to_radians()));
+        x.push(o.reference_tip);
+        x
+    }
+
+    /// At a small tilt the azimuth-averaged thrust stays within 1 % of the axial-only model's
+    /// (the in-plane flow's effect is second order in sin α), differs from it, and is smooth:
+    /// the partials, α included, match central differences.
+    #[test]
+    fn the_in_plane_flow_is_averaged_around_the_disk() {
+        let (mut axial, mut averaged) = (model(1), model(4));
+        let x = inputs(4f64.to_radians());
+        let mut ya = vec![0.0; axial.io().output_len()];
+        let mut yb = ya.clone();
+        axial.solve(&x, &mut ya).unwrap();
+        averaged.solve(&x, &mut yb).unwrap();
+        let (ta, tb) = (ya[0], yb[0]);
+        assert!(
+            (ta - tb).abs() < 0.01 * ta.abs() && ta != tb,
+            "{ta} against {tb}"
+        );
+        fd_check(averaged.as_mut(), &x, 1e-5);
+        // and at α = 0 both models agree exactly
+        let x0 = inputs(0.0);
+        axial.solve(&x0, &mut ya).unwrap();
+        averaged.solve(&x0, &mut yb).unwrap();
+        assert_eq!(ya, yb);
     }
 }
