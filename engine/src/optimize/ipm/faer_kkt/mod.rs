@@ -60,14 +60,12 @@ mod tests;
 
 pub use ordering::kkt_pair_ordering;
 
-/// Fill-reducing ordering used at symbolic time (AMD and identity for tests and diagnosis).
+/// Fill-reducing ordering used at symbolic time (plain AMD for tests and diagnosis).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(not(test), allow(dead_code))]
 pub enum OrderingKind {
     /// faer's AMD on the whole KKT pattern.
     Amd,
-    /// No reordering (debugging only).
-    Identity,
     /// [`kkt_pair_ordering`]: AMD on the graph with each multiplier row
     /// merged with a matched primal variable.
     KktPairs,
@@ -511,10 +509,6 @@ impl FaerLdlt {
             match ordering {
                 OrderingKind::Amd => {
                     factorize_symbolic_cholesky(a, Side::Lower, SymmetricOrdering::Amd, params).ok()
-                }
-                OrderingKind::Identity => {
-                    factorize_symbolic_cholesky(a, Side::Lower, SymmetricOrdering::Identity, params)
-                        .ok()
                 }
                 OrderingKind::KktPairs => {
                     let fwd = kkt_pair_ordering(n, col_ptr, row_idx, n_neg_for_order)?;
