@@ -23,6 +23,8 @@ pub mod phase;
 pub mod registry;
 pub mod scalar;
 pub mod spec;
+#[cfg(test)]
+mod test_random;
 pub mod totals;
 pub mod units;
 pub mod yaml;

@@ -217,17 +217,7 @@ pub(super) fn solve(p: &Subproblem<'_>) -> Result<Step, String> {
 mod tests {
     use super::*;
 
-    /// A deterministic pseudo-random stream (no extra crate for tests).
-    struct Lcg(u64);
-    impl Lcg {
-        fn next(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        }
-    }
+    use crate::test_random::Lcg;
 
     /// Hessian, gradient, rows, values, equality flags.
     type Data = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<bool>);

@@ -1,6 +1,7 @@
 //! The backend against dense Bunch–Kaufman on small KKT matrices with known inertia.
 
 use super::{FactorKind, FaerLdlt, FaerLdltOptions, OrderingKind};
+use crate::test_random::Lcg;
 use faer::{Mat, Side};
 use pounce_linsol::{ESymSolverStatus, SparseSymLinearSolverInterface, TSymLinearSolver};
 
@@ -81,17 +82,6 @@ fn rel_err(x: &[f64], y: &[f64]) -> f64 {
         .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
     let s = y.iter().fold(0.0f64, |m, a| m.max(a.abs()));
     d / s.max(1e-300)
-}
-
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
 }
 
 fn all_variants() -> Vec<FaerLdltOptions> {
