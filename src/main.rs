@@ -319,7 +319,6 @@ fn real_main() -> Result<ExitCode> {
     }
 }
 
-/// A vector for the summary: whole when short, else its ends.
 /// Draws the file's plots from the time series; a plot that cannot be drawn is reported and
 /// skipped (the run's results are already written).
 fn write_plots(
@@ -338,10 +337,24 @@ fn write_plots(
             eprintln!("plot {}: no column `{}` in the time series", p.file, p.x);
             continue;
         };
-        let ys: Vec<(String, Vec<f64>)> =
-            p.y.iter()
-                .filter_map(|n| column(n).map(|v| (n.clone(), v)))
-                .collect();
+        let mut ys: Vec<(String, Vec<f64>)> = Vec::new();
+        for n in &p.y {
+            match column(n) {
+                Some(v) => ys.push((n.clone(), v)),
+                // e.g. a vector output a simulation's point model does not tabulate
+                None => eprintln!(
+                    "plot {}: no column `{n}` in the time series; left out",
+                    p.file
+                ),
+            }
+        }
+        if ys.is_empty() {
+            eprintln!(
+                "plot {}: none of its columns are in the time series; not drawn",
+                p.file
+            );
+            continue;
+        }
         let joined = p.y.join(", ");
         let figure = plot::Figure {
             title: if p.title.is_empty() {
@@ -364,6 +377,7 @@ fn write_plots(
     }
 }
 
+/// A vector for the summary: whole when short, else its ends.
 fn brief(v: &[f64]) -> String {
     if v.len() <= 6 {
         format!("{v:?}")

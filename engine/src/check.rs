@@ -64,10 +64,9 @@ fn sampled_columns(vars: &[crate::component::Variable], base: usize) -> Vec<usiz
             out.extend((0..n).map(|k| base + v.offset + k));
         } else {
             let last = COLUMNS_PER_VARIABLE - 1;
-            let mut picks: Vec<usize> = (0..COLUMNS_PER_VARIABLE)
+            let picks: Vec<usize> = (0..COLUMNS_PER_VARIABLE)
                 .map(|k| k * (n - 1) / last)
                 .collect();
-            picks.dedup();
             out.extend(picks.into_iter().map(|k| base + v.offset + k));
         }
     }
@@ -146,31 +145,48 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
                 yp[j - n_in] += step;
                 ym[j - n_in] -= step;
             }
-            let (Ok(fp), Ok(fm)) = (eval(d, &xp, &yp), eval(d, &xm, &ym)) else {
-                check.passed = false;
-                continue;
+            let wrt = if j < n_in {
+                var_at(io.inputs(), j)
+            } else {
+                var_at(io.outputs(), j - n_in)
+            };
+            let (fp, fm) = match (eval(d, &xp, &yp), eval(d, &xm, &ym)) {
+                (Ok(fp), Ok(fm)) => (fp, fm),
+                (Err(e), _) | (_, Err(e)) => {
+                    check.passed = false;
+                    check.worst = Some((
+                        format!("evaluation failed: {}", e.message),
+                        wrt,
+                        f64::NAN,
+                        f64::NAN,
+                    ));
+                    continue;
+                }
             };
             for i in 0..m {
                 let fd = (fp[i] - fm[i]) / (2.0 * step);
                 let entry = ad[k].get(&i).copied();
                 let a = entry.unwrap_or(0.0);
+                if !(a.is_finite() && fd.is_finite()) {
+                    // a NaN would compare as no error at all
+                    check.passed = false;
+                    check.max_rel_error = f64::INFINITY;
+                    check.worst = Some((var_at(io.outputs(), i), wrt.clone(), a, fd));
+                    continue;
+                }
                 // the rounding error of the difference itself: a few ulps of the values differenced
                 let noise = 4.0 * f64::EPSILON * fp[i].abs().max(fm[i].abs()) / (2.0 * step);
                 let abs = ((a - fd).abs() - noise).max(0.0);
                 let rel = abs / fd.abs().max(1.0);
-                let wrt = if j < n_in {
-                    var_at(io.inputs(), j)
-                } else {
-                    var_at(io.outputs(), j - n_in)
-                };
-                let of = var_at(io.outputs(), i);
                 if entry.is_none() && fd.abs() > tol.max(1e-8) {
-                    check.undeclared.push((of.clone(), wrt.clone(), fd));
+                    check
+                        .undeclared
+                        .push((var_at(io.outputs(), i), wrt.clone(), fd));
                 }
                 check.max_abs_error = check.max_abs_error.max(abs);
-                if rel >= check.max_rel_error {
+                if rel >= check.max_rel_error && check.max_rel_error.is_finite() {
                     check.max_rel_error = rel;
-                    check.worst = Some((of, wrt, a, fd));
+                    check.worst = Some((var_at(io.outputs(), i), wrt.clone(), a, fd));
                 }
             }
         }

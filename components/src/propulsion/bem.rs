@@ -25,6 +25,7 @@ use solstice_bem::bem::{
     OperatingPoint, Quadrature, Rotor, Section,
 };
 use solstice_engine::prelude::*;
+use std::sync::Arc;
 
 /// The paper's Table 4 twist, degrees, hub to tip.
 pub(super) const TABLE_4_TWIST_DEG: [f64; 9] = [
@@ -167,7 +168,7 @@ pub struct Bem {
     /// Converged inflow angles of the last operating points solved, by their `f64` inputs.
     roots: RootCache,
     options: BemOptions,
-    polars: Vec<Polar>,
+    polars: Vec<Arc<Polar>>,
     handles: Option<Handles>,
 }
 
@@ -201,21 +202,28 @@ impl Bem {
             ));
         }
         let rows = parse_rows(table)?;
-        let polars = (0..m)
-            .map(|k| {
-                let station = options.rotational_correction.then(|| BladeStation {
-                    r_over_r: options.reference_r[k] / options.reference_tip,
-                    c_over_r: options.reference_chord[k] / options.reference_r[k],
-                    tsr: options.reference_tsr,
-                });
-                station_polar(
-                    &rows,
-                    station,
-                    options.extrapolate.then_some(options.aspect_ratio),
-                )
-                .map_err(|e| format!("polar for section {k}: {e}"))
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+        let cd_max_aspect = options.extrapolate.then_some(options.aspect_ratio);
+        // without the rotational correction every station reads the same polar: build it once
+        let polars = if options.rotational_correction {
+            (0..m)
+                .map(|k| {
+                    let station = BladeStation {
+                        r_over_r: options.reference_r[k] / options.reference_tip,
+                        c_over_r: options.reference_chord[k] / options.reference_r[k],
+                        tsr: options.reference_tsr,
+                    };
+                    station_polar(&rows, Some(station), cd_max_aspect)
+                        .map(Arc::new)
+                        .map_err(|e| format!("polar for section {k}: {e}"))
+                })
+                .collect::<Result<Vec<_>, _>>()?
+        } else {
+            let shared = Arc::new(
+                station_polar(&rows, None, cd_max_aspect)
+                    .map_err(|e| format!("polar for section 0: {e}"))?,
+            );
+            vec![shared; m]
+        };
         Ok(Self {
             roots: RootCache::default(),
             options,
@@ -420,9 +428,9 @@ pub(super) struct PropellerPoint<S> {
 }
 
 impl Bem {
-    /// The number of blade stations.
-    pub(super) fn sections(&self) -> usize {
-        self.polars.len()
+    /// The options it was built with.
+    pub(super) fn options(&self) -> &BemOptions {
+        &self.options
     }
 
     /// Solves the blade at one operating point.
@@ -496,11 +504,25 @@ impl Bem {
             blade.tip,
             self.options.blades,
         );
-        let airfoils: Vec<StationAirfoil> = self.polars.iter().map(StationAirfoil).collect();
+        let airfoils: Vec<StationAirfoil> = self.polars.iter().map(|p| StationAirfoil(p)).collect();
         let sections: Vec<Section<S, &StationAirfoil>> = (0..m)
             .map(|k| Section::new(blade.r[k], blade.chord[k], blade.twist[k], &airfoils[k]))
             .collect();
         let (v, omega) = (flow.v, flow.omega);
+        let radii: Vec<f64> = std::iter::once(self.options.hub_radius)
+            .chain(blade.r.iter().map(|r| r.value()))
+            .chain(std::iter::once(blade.tip.value()))
+            .collect();
+        if let Some(k) = (1..radii.len()).find(|&k| radii[k] < radii[k - 1]) {
+            return Err(format!(
+                "the stations must run from the hub ({} m) out to the tip ({} m) in order; station {} at {} m comes after {} m",
+                self.options.hub_radius,
+                blade.tip.value(),
+                k - 1,
+                radii[k],
+                radii[k - 1]
+            ));
+        }
         if v.value() <= 0.0 || omega.value() <= 0.0 {
             return Err(format!(
                 "the propeller needs V > 0 and Ω > 0, found V = {} m/s, Ω = {} rad/s",
@@ -734,10 +756,10 @@ mod bad_input {
         let e = error_with(|x| x[6 + 9 + 3] = 0.0);
         assert!(e.contains("section 3"), "{e}");
         let e = error_with(|x| x[6 + 2] = -0.3);
-        assert!(e.contains("section 2"), "{e}");
+        assert!(e.contains("station 2 at -0.3 m"), "{e}");
         // hub at or beyond the tip
         let e = error_with(|x| x[6 + 27] = 0.1);
-        assert!(e.contains("beyond Rtip = 0.1"), "{e}");
+        assert!(e.contains("out to the tip (0.1 m) in order"), "{e}");
     }
 
     #[test]
@@ -821,10 +843,15 @@ mod tilted_inflow {
             "{ta} against {tb}"
         );
         fd_check(averaged.as_mut(), &x, 1e-5);
-        // and at α = 0 both models agree exactly
-        let x0 = inputs(0.0);
-        axial.solve(&x0, &mut ya).unwrap();
-        averaged.solve(&x0, &mut yb).unwrap();
-        assert_eq!(ya, yb);
+        // the in-plane term is even in sin α to second order: α and −α average alike
+        let mut yc = ya.clone();
+        averaged
+            .solve(&inputs(-4f64.to_radians()), &mut yc)
+            .unwrap();
+        assert!(
+            (yc[0] - tb).abs() < 1e-9 * tb.abs(),
+            "{} against {tb}",
+            yc[0]
+        );
     }
 }

@@ -6,8 +6,8 @@
 //!   `M(rᵢ) = ∫ᵣᵢ^R N′(r) (r − rᵢ) dr`. The loads are linear between stations and fall to zero
 //!   at the tip, as CCBlade integrates them; on each interval the integral is exact.
 //! - Bending stress `σ = M·y_max/I`, with `y_max = k_y c` and `I = k_I c⁴`. The ratio
-//!   `σ/(σ_u/SF)` against unidirectional carbon's 1.5e9 Pa with a safety factor of 10 is the
-//!   constraint an optimizer keeps ≤ 1.
+//!   `|σ|/(σ_u/SF)` against unidirectional carbon's 1.5e9 Pa with a safety factor of 10 is the
+//!   constraint an optimizer keeps ≤ 1 (its magnitude, so reversed thrust is limited too).
 //! - Mass `B·ρ·k_A ∫ c² dr` over the stations (trapezoidal), with `A = k_A c²`.
 //!
 //! The section constants default to Eppler 212's, computed from its UIUC coordinates (the test
@@ -235,7 +235,8 @@ impl ExplicitComponent for BladeStructure {
                 let sigma = total * c * opt.extreme_fiber / (c.powi(4) * opt.inertia_coefficient);
                 o[h.moment][k * m + s] = total;
                 o[h.stress][k * m + s] = sigma;
-                o[h.ratio][k * m + s] = sigma / allowed;
+                // either face may be the one in tension: reversed thrust bends the blade back
+                o[h.ratio][k * m + s] = sigma.abs() / allowed;
             }
         }
         let mut area_integral = S::constant(0.0);

@@ -166,20 +166,19 @@ impl PerformanceTable {
 
 impl ExplicitComponent for PerformanceTable {
     fn setup(&mut self, io: &mut Io) {
-        let m = self.bem.sections();
         let g = self.grid.len();
-        let o = BemOptions::default();
+        // the defaults are the blade the BEM's options describe (its reference geometry)
+        let o = self.bem.options();
+        let m = o.reference_r.len();
         let twist: Vec<f64> = (0..m)
             .map(|k| super::bem::TABLE_4_TWIST_DEG[k.min(8)].to_radians())
             .collect();
-        let station = |io: &mut Io, name: &str, v: &[f64], what: &str| {
-            io.add_input(name, VarSpec::values(v).describe(what))
+        let station = |io: &mut Io, name: &str, v: &[f64], units: &str, what: &str| {
+            io.add_input(name, VarSpec::values(v).units(units).describe(what))
         };
-        let r_default: Vec<f64> = (0..m).map(|k| o.reference_r[k.min(8)]).collect();
-        let c_default: Vec<f64> = (0..m).map(|k| o.reference_chord[k.min(8)]).collect();
-        let r = station(io, "r", &r_default, "station radii, m");
-        let chord = station(io, "chord", &c_default, "chords, m");
-        let twist = station(io, "twist", &twist, "twist angles, rad");
+        let r = station(io, "r", &o.reference_r, "m", "station radii");
+        let chord = station(io, "chord", &o.reference_chord, "m", "chords");
+        let twist = station(io, "twist", &twist, "rad", "twist angles");
         let scalar = |io: &mut Io, name: &str, v: f64, units: &str, what: &str| {
             io.add_input(name, VarSpec::scalar(v).units(units).describe(what))
         };

@@ -48,6 +48,10 @@ pub struct AutoDiff<C, K> {
 /// once for eight colours instead of once per colour.
 const LANES: usize = 8;
 
+/// Colours above which an explicit linearization takes the vector-dual passes (below it the
+/// scalar duals' lighter arithmetic wins).
+const LANE_THRESHOLD: usize = 2;
+
 impl<C: ExplicitComponent> AutoDiff<C, ExplicitKind> {
     /// Runs the component's `setup` and prepares its pattern and buffers.
     pub fn explicit(component: C) -> Result<Self, String> {
@@ -115,8 +119,9 @@ impl<C, K> AutoDiff<C, K> {
             dual_in: vec![Dual64::from(0.0); n_in],
             dual_states: vec![Dual64::from(0.0); if implicit { n_out } else { 0 }],
             dual_out: vec![Dual64::from(0.0); n_out],
-            lane_in: vec![DualSVec64::from_re(0.0); n_in],
-            lane_out: vec![DualSVec64::from_re(0.0); n_out],
+            // only explicit components take the vector-dual passes
+            lane_in: vec![DualSVec64::from_re(0.0); if implicit { 0 } else { n_in }],
+            lane_out: vec![DualSVec64::from_re(0.0); if implicit { 0 } else { n_out }],
             _kind: PhantomData,
         })
     }
@@ -326,7 +331,7 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         _outputs: &[f64],
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
-        if self.pattern.colours > 2 {
+        if self.pattern.colours > LANE_THRESHOLD {
             for first in (0..self.pattern.colours).step_by(LANES) {
                 self.seed_lanes(inputs, first);
                 self.component.compute(
@@ -346,6 +351,13 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
             self.harvest(k, values);
         }
         check_partials_finite(values)
+    }
+
+    fn dual_passes(&self) -> usize {
+        match self.pattern.colours {
+            c if c > LANE_THRESHOLD => c.div_ceil(LANES),
+            c => c,
+        }
     }
 
     fn hessian_pattern(&self) -> Option<&HessianPattern> {

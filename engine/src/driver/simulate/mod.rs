@@ -103,16 +103,17 @@ fn simulate(
             break;
         }
         let h = (times[k] - times[k - 1]) / substeps as f64;
-        let mut t = times[k - 1];
-        for _ in 0..substeps {
-            match marcher.advance(t, &s, h) {
+        for i in 0..substeps {
+            // each substep from its own start, so the last one ends on the node's time exactly
+            let t = times[k - 1] + h * i as f64;
+            let h_i = if i + 1 == substeps { times[k] - t } else { h };
+            match marcher.advance(t, &s, h_i) {
                 Ok(next) => s = next,
                 Err(e) => {
                     interrupt = Some(e);
                     break;
                 }
             }
-            t += h;
         }
         if interrupt.is_some() {
             break;
@@ -158,11 +159,15 @@ fn simulate(
         marcher.jacobians,
     );
     drop(marcher);
-    let modes: Vec<serde_json::Value> = history
+    // (mode, start, end) of every stretch, and the hours in each mode from them
+    let stretches: Vec<(usize, f64, f64)> = history
         .iter()
         .enumerate()
-        .map(|(j, &(m, start))| {
-            let end = history.get(j + 1).map_or(end_time, |h| h.1);
+        .map(|(j, &(m, start))| (m, start, history.get(j + 1).map_or(end_time, |h| h.1)))
+        .collect();
+    let modes: Vec<serde_json::Value> = stretches
+        .iter()
+        .map(|&(m, start, end)| {
             json!({
                 "name": mode_names[m],
                 "start_s": start,
@@ -171,27 +176,27 @@ fn simulate(
             })
         })
         .collect();
-    let mut mode_hours = serde_json::Map::new();
-    for name in &mode_names {
-        let hours: f64 = history
-            .iter()
-            .enumerate()
-            .filter(|(_, h)| mode_names[h.0] == *name)
-            .map(|(j, &(_, start))| history.get(j + 1).map_or(end_time, |h| h.1) - start)
-            .fold(0.0, |a, d| a + d)
-            / 3600.0;
-        mode_hours.insert(name.clone(), json!(hours));
+    let mut hours = vec![0.0; mode_names.len()];
+    for &(m, start, end) in &stretches {
+        hours[m] += (end - start) / 3600.0;
     }
+    let mode_hours: serde_json::Map<String, serde_json::Value> = mode_names
+        .iter()
+        .zip(&hours)
+        .map(|(name, h)| (name.clone(), json!(h)))
+        .collect();
     let mut event_times = serde_json::Map::new();
     for (k, name) in event_names.iter().enumerate() {
         let at: Vec<f64> = events.iter().filter(|e| e.0 == k).map(|e| e.1).collect();
         event_times.insert(name.clone(), json!(at));
     }
+    // after a failure the model holds a trial stage, not a state of the trajectory
+    let failed = matches!(interrupt, Some(Interrupt::Failure { .. }));
     let final_values: serde_json::Map<String, serde_json::Value> = columns
         .iter()
         .zip(&final_row)
         .filter(|(c, _)| c.as_str() != "mode")
-        .map(|(c, v)| (c.clone(), json!(v)))
+        .map(|(c, v)| (c.clone(), if failed { json!(null) } else { json!(v) }))
         .collect();
     let (status, message) = match &interrupt {
         None => (
