@@ -8,7 +8,6 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use solstice_components::propulsion::apc::apc_10x5;
-use solstice_engine::prelude::*;
 use std::hint::black_box;
 
 fn sweep() -> Vec<f64> {
@@ -21,7 +20,7 @@ fn bem(c: &mut Criterion) {
         ("bem_apc_20_points", sweep()),
     ] {
         let (component, x) = apc_10x5(&js).expect("the APC case builds");
-        let mut d = AutoDiff::explicit_on(component, js.len()).expect("set up");
+        let mut d = component.into_discipline(js.len()).expect("set up");
         let mut y = vec![0.0; d.io().output_len()];
         let mut jac = vec![0.0; d.pattern().nnz()];
         // every iteration at a new point (the speeds moved by a few ulps), so no converged

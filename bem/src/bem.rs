@@ -65,8 +65,9 @@ pub use airfoil::{Airfoil, LinearPolar};
 pub use airfoil_table::{AirfoilTable, AirfoilTableError, AngleUnit};
 pub use inflow::{SimpleInflow, WindTurbineInflow};
 pub use integrate::{
-    helicopter_coefficients, propeller_coefficients, thrust_torque, turbine_coefficients,
-    HelicopterCoefficients, PropellerCoefficients, Quadrature, TurbineCoefficients,
+    helicopter_coefficients, integrate_loads, propeller_coefficients, thrust_torque,
+    turbine_coefficients, HelicopterCoefficients, PropellerCoefficients, Quadrature,
+    TurbineCoefficients,
 };
 pub use residual::residual;
 pub use solve::{

@@ -56,10 +56,10 @@ pub fn register_all(registry: &mut Registry) {
         "momentum-theory propeller with thrust as the control, and motor efficiency",
         propulsion::ActuatorDisk::new,
     );
-    registry.register_explicit(
+    registry.register_discipline(
         "propulsion.bem",
         "propeller by blade-element momentum (CCBlade's method) on E212 XFOIL polars: thrust, torque, power, CT, CQ, CP, η, J, section loads",
-        propulsion::Bem::new,
+        propulsion::Bem::discipline,
     );
     registry.register_explicit(
         "propulsion.performance_table",

@@ -128,6 +128,25 @@ impl Registry {
         });
     }
 
+    /// Registers a type whose constructor builds the erased discipline itself, for a component
+    /// that needs more than the blanket adapter (e.g. a [`crate::component::Staged`]
+    /// linearization), from settings `O` and the node count.
+    pub fn register_discipline<O>(
+        &mut self,
+        name: &str,
+        description: &str,
+        make: fn(O, usize) -> Result<Box<dyn Discipline>, String>,
+    ) where
+        O: DeserializeOwned + JsonSchema + 'static,
+    {
+        let schema = serde_json::to_value(schemars::schema_for!(O)).unwrap_or_default();
+        let c: Constructor = std::sync::Arc::new(move |options, nodes| {
+            let settings = parse_options::<O>(options)?;
+            make(settings, nodes).map_err(BuildError::Setup)
+        });
+        self.insert(name, description, schema, c);
+    }
+
     fn register_with<O, C>(
         &mut self,
         name: &str,

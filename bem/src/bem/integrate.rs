@@ -35,13 +35,41 @@ pub fn thrust_torque<S: BemScalar, A>(
         let why = format!("{} sections but {} outputs", sections.len(), outputs.len());
         return Err(invalid(sections.len().min(outputs.len()), why));
     }
+    let r: Vec<S> = sections.iter().map(|s| s.r).collect();
+    let np: Vec<S> = outputs.iter().map(|o| o.np).collect();
+    let tp: Vec<S> = outputs.iter().map(|o| o.tp).collect();
+    integrate_loads(rotor, &r, &np, &tp, quadrature)
+}
+
+/// As [`thrust_torque`], from the station radii `r` and the loads per unit length `np`, `tp` as
+/// arrays (one entry per station, hub to tip).
+pub fn integrate_loads<S: BemScalar>(
+    rotor: &Rotor<S>,
+    r: &[S],
+    np: &[S],
+    tp: &[S],
+    quadrature: Quadrature,
+) -> Result<(S, S), BemError> {
+    let invalid = |section: usize, why: String| BemError {
+        section,
+        failure: SectionFailure::InvalidInput(why),
+    };
+    if r.len() != np.len() || r.len() != tp.len() {
+        let why = format!(
+            "{} stations but {} and {} loads",
+            r.len(),
+            np.len(),
+            tp.len()
+        );
+        return Err(invalid(r.len().min(np.len()).min(tp.len()), why));
+    }
     let blades = rotor.blades as f64;
     let cos_precone = rotor.precone.cos();
     let (thrust, torque) = match quadrature {
         Quadrature::TrapezoidHubTip => {
             let zero = S::zero();
             let stations = std::iter::once((rotor.r_hub, zero, zero))
-                .chain(sections.iter().zip(outputs).map(|(s, o)| (s.r, o.np, o.tp)))
+                .chain((0..r.len()).map(|k| (r[k], np[k], tp[k])))
                 .chain(std::iter::once((rotor.r_tip, zero, zero)))
                 .map(|(r, np, tp)| (r, np * cos_precone, tp * r * cos_precone))
                 .collect::<Vec<_>>();
@@ -54,15 +82,15 @@ pub fn thrust_torque<S: BemScalar, A>(
             (t, q)
         }
         Quadrature::UniformRectangle => {
-            if sections.len() < 2 {
+            if r.len() < 2 {
                 return Err(invalid(0, "a rectangle sum needs two stations".into()));
             }
-            let dr = sections[1].r - sections[0].r;
+            let dr = r[1] - r[0];
             let mut t = S::zero();
             let mut q = S::zero();
-            for (s, o) in sections.iter().zip(outputs) {
-                t += o.np * dr;
-                q += s.r * o.tp * dr;
+            for k in 0..r.len() {
+                t += np[k] * dr;
+                q += r[k] * tp[k] * dr;
             }
             (t * cos_precone, q * cos_precone)
         }

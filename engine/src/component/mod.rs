@@ -13,6 +13,7 @@ mod hessian;
 mod inner_solve;
 mod io;
 mod sparsity;
+mod staged;
 mod traits;
 
 pub use autodiff::AutoDiff;
@@ -23,4 +24,5 @@ pub use io::{
     Variable,
 };
 pub use sparsity::{colour_columns, Pattern, Sparsity};
+pub use staged::Staged;
 pub use traits::{ComputeError, Discipline, ExplicitComponent, ImplicitComponent, Kind};

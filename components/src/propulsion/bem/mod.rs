@@ -16,6 +16,9 @@
 //! angle by the implicit function theorem (`solstice-bem`).
 
 use super::polar_data::{parse_rows, station_polar, E212};
+use integral::BemIntegral;
+
+mod integral;
 use crate::options::require_positive;
 use schemars::JsonSchema;
 use serde::Deserialize;
@@ -24,6 +27,7 @@ use solstice_bem::bem::{
     inflow_root, propeller_coefficients, solve_at_root, thrust_torque, Airfoil, BemScalar,
     OperatingPoint, Quadrature, Rotor, Section,
 };
+use solstice_engine::component::Staged;
 use solstice_engine::prelude::*;
 use std::sync::Arc;
 
@@ -98,6 +102,15 @@ struct Handles {
     chord: Input,
     twist: Input,
     tip: Input,
+    /// The integrated outputs (absent in the loads stage).
+    point: Option<PointOutputs>,
+    np: Output,
+    tp: Output,
+}
+
+/// Handles of the outputs integrated over the blade.
+#[derive(Clone, Copy, Debug)]
+struct PointOutputs {
     thrust: Output,
     torque: Output,
     power: Output,
@@ -106,8 +119,6 @@ struct Handles {
     cp: Output,
     eta: Output,
     j: Output,
-    np: Output,
-    tp: Output,
 }
 
 /// One station's polar as the BEM's airfoil; a polar that cannot be evaluated (Re ≤ 0) gives
@@ -126,7 +137,7 @@ impl Airfoil for StationAirfoil<'_> {
 /// linearization's derivative passes (at the point just evaluated) skip the bracketing and Brent
 /// iterations and only lift the roots. A miss solves afresh; the cache is a speed-up only.
 #[derive(Debug, Default)]
-struct RootCache(std::sync::Mutex<Vec<RootEntry>>);
+struct RootCache(Arc<std::sync::Mutex<Vec<RootEntry>>>);
 
 /// One operating point's real inputs and its sections' roots.
 type RootEntry = (Vec<f64>, Vec<Option<f64>>);
@@ -138,6 +149,12 @@ impl Clone for RootCache {
 }
 
 impl RootCache {
+    /// The same cache, shared (a staged linearization's loads reuse the roots its evaluation
+    /// found).
+    fn shared(&self) -> Self {
+        Self(Arc::clone(&self.0))
+    }
+
     /// Points kept (a multipoint component solves many per evaluation).
     const CAPACITY: usize = 256;
 
@@ -162,11 +179,20 @@ impl RootCache {
     }
 }
 
+/// What a [`Bem`] computes: everything, or (as the first stage of its linearization) the section
+/// loads only.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Stage {
+    Full,
+    Loads,
+}
+
 /// The propeller.
 #[derive(Clone, Debug)]
 pub struct Bem {
     /// Converged inflow angles of the last operating points solved, by their `f64` inputs.
     roots: RootCache,
+    stage: Stage,
     options: BemOptions,
     polars: Vec<Arc<Polar>>,
     handles: Option<Handles>,
@@ -226,10 +252,41 @@ impl Bem {
         };
         Ok(Self {
             roots: RootCache::default(),
+            stage: Stage::Full,
             options,
             polars,
             handles: None,
         })
+    }
+}
+
+impl Bem {
+    /// `propulsion.bem` as the engine drives it, over `nodes` operating points. Values and
+    /// second derivatives come from the whole model; first derivatives in two stages
+    /// ([`Staged`]): the section loads, whose partials are local to a node and a station and so
+    /// colour in ten passes whatever the station count, then the cheap integral over the
+    /// stations. The fused model alone would take a pass per station column.
+    pub fn discipline(options: BemOptions, nodes: usize) -> Result<Box<dyn Discipline>, String> {
+        Self::new(options)?.into_discipline(nodes)
+    }
+
+    /// As [`Bem::discipline`], for an already built propeller.
+    pub fn into_discipline(self, nodes: usize) -> Result<Box<dyn Discipline>, String> {
+        let loads = Self {
+            roots: self.roots.shared(),
+            stage: Stage::Loads,
+            ..self.clone()
+        };
+        let integral = BemIntegral::new(
+            self.options.blades,
+            self.options.hub_radius,
+            self.polars.len(),
+        );
+        Ok(Box::new(Staged::new(
+            Box::new(AutoDiff::explicit_on(self, nodes)?),
+            Box::new(AutoDiff::explicit_on(loads, nodes)?),
+            Box::new(AutoDiff::explicit_on(integral, nodes)?),
+        )?))
     }
 }
 
@@ -271,20 +328,7 @@ impl ExplicitComponent for Bem {
                 .units("m")
                 .describe("tip radius"),
         );
-        let out = |io: &mut Io, name: &str, units: Option<&str>, what: &str| {
-            io.add_output(
-                name,
-                VarSpec::vector(n, 0.0).maybe_units(units).describe(what),
-            )
-        };
-        let thrust = out(io, "thrust", Some("N"), "thrust of one propeller");
-        let torque = out(io, "torque", Some("N*m"), "shaft torque");
-        let power = out(io, "P_shaft", Some("W"), "shaft power QΩ");
-        let ct = out(io, "CT", None, "thrust coefficient T/(ρn²D⁴)");
-        let cq = out(io, "CQ", None, "torque coefficient Q/(ρn²D⁵)");
-        let cp = out(io, "CP", None, "power coefficient 2πCQ");
-        let eta = out(io, "eta", None, "propulsive efficiency TV/P");
-        let j = out(io, "J", None, "advance ratio V/(nD)");
+        let point = (self.stage == Stage::Full).then(|| point_outputs(io));
         let per_section = |io: &mut Io, name: &str, what: &str| {
             io.add_output(name, VarSpec::matrix(n, m, 0.0).units("N/m").describe(what))
         };
@@ -300,12 +344,14 @@ impl ExplicitComponent for Bem {
         );
         let node_inputs = [v, omega, rho, mu, asound, alpha];
         let design = [r, chord, twist, tip];
-        for o in [thrust, torque, power, ct, cq, cp, eta, j] {
-            for i in node_inputs {
-                io.declare_partials(o, i, Sparsity::Diagonal);
-            }
-            for i in design {
-                io.declare_partials(o, i, Sparsity::Dense);
+        if let Some(p) = point {
+            for o in p.all() {
+                for i in node_inputs {
+                    io.declare_partials(o, i, Sparsity::Diagonal);
+                }
+                for i in design {
+                    io.declare_partials(o, i, Sparsity::Dense);
+                }
             }
         }
         // a section's loads read its node's inflow, its own geometry, and the tip (tip loss)
@@ -345,14 +391,7 @@ impl ExplicitComponent for Bem {
             chord,
             twist,
             tip,
-            thrust,
-            torque,
-            power,
-            ct,
-            cq,
-            cp,
-            eta,
-            j,
+            point,
             np,
             tp,
         });
@@ -383,20 +422,59 @@ impl ExplicitComponent for Bem {
                     },
                 )
                 .map_err(|e| ComputeError::new(format!("node {k}: {e}")))?;
-            o[h.thrust][k] = point.thrust;
-            o[h.torque][k] = point.torque;
-            o[h.power][k] = point.coefficients.power;
-            o[h.ct][k] = point.coefficients.ct;
-            o[h.cq][k] = point.coefficients.cq;
-            o[h.cp][k] = point.coefficients.cp;
-            o[h.eta][k] = point.coefficients.eta;
-            o[h.j][k] = point.coefficients.j;
+            if let Some(p) = h.point {
+                o[p.thrust][k] = point.thrust;
+                o[p.torque][k] = point.torque;
+                o[p.power][k] = point.coefficients.power;
+                o[p.ct][k] = point.coefficients.ct;
+                o[p.cq][k] = point.coefficients.cq;
+                o[p.cp][k] = point.coefficients.cp;
+                o[p.eta][k] = point.coefficients.eta;
+                o[p.j][k] = point.coefficients.j;
+            }
             for s in 0..m {
                 o[h.np][k * m + s] = point.np[s];
                 o[h.tp][k * m + s] = point.tp[s];
             }
         }
         Ok(())
+    }
+}
+
+impl PointOutputs {
+    fn all(&self) -> [Output; 8] {
+        [
+            self.thrust,
+            self.torque,
+            self.power,
+            self.ct,
+            self.cq,
+            self.cp,
+            self.eta,
+            self.j,
+        ]
+    }
+}
+
+/// Declares the outputs integrated over the blade, one per node (`propulsion.bem` and the
+/// second stage of its linearization declare the same).
+fn point_outputs(io: &mut Io) -> PointOutputs {
+    let n = io.nodes();
+    let mut out = |name: &str, units: Option<&str>, what: &str| {
+        io.add_output(
+            name,
+            VarSpec::vector(n, 0.0).maybe_units(units).describe(what),
+        )
+    };
+    PointOutputs {
+        thrust: out("thrust", Some("N"), "thrust of one propeller"),
+        torque: out("torque", Some("N*m"), "shaft torque"),
+        power: out("P_shaft", Some("W"), "shaft power QΩ"),
+        ct: out("CT", None, "thrust coefficient T/(ρn²D⁴)"),
+        cq: out("CQ", None, "torque coefficient Q/(ρn²D⁵)"),
+        cp: out("CP", None, "power coefficient 2πCQ"),
+        eta: out("eta", None, "propulsive efficiency TV/P"),
+        j: out("J", None, "advance ratio V/(nD)"),
     }
 }
 
@@ -606,7 +684,7 @@ mod tests {
     /// own when `None`), with its inputs and the case's JSON.
     fn apc(js: Option<&[f64]>) -> (Box<dyn Discipline>, Vec<f64>, serde_json::Value) {
         let case: serde_json::Value =
-            serde_json::from_str(include_str!("../../../bem/tests/data/cases.json")).unwrap();
+            serde_json::from_str(include_str!("../../../../bem/tests/data/cases.json")).unwrap();
         let apc = case["cases"]
             .as_array()
             .unwrap()
@@ -623,8 +701,8 @@ mod tests {
                 .map(|v| v.as_f64().unwrap())
                 .collect(),
         };
-        let (bem, x) = super::super::apc::apc_10x5(&js).unwrap();
-        let d: Box<dyn Discipline> = Box::new(AutoDiff::explicit_on(bem, js.len()).unwrap());
+        let (bem, x) = crate::propulsion::apc::apc_10x5(&js).unwrap();
+        let d = bem.into_discipline(js.len()).unwrap();
         (d, x, apc)
     }
 
@@ -702,7 +780,7 @@ mod tests {
     /// (30 m/s, 18,288 m): AD partials against central differences, across the design inputs.
     #[test]
     fn partials_match_central_differences_on_the_table_4_blade() {
-        let mut d = AutoDiff::explicit_on(Bem::new(Default::default()).unwrap(), 2).unwrap();
+        let mut d = Bem::discipline(Default::default(), 2).unwrap();
         let o = BemOptions::default();
         let twist: Vec<f64> = [
             66.95, 56.54, 49.08, 42.99, 38.37, 34.54, 31.69, 29.59, 27.26,
@@ -716,7 +794,43 @@ mod tests {
         x.extend(&o.reference_chord);
         x.extend(&twist);
         x.push(o.reference_tip);
-        fd_check(&mut d, &x, 1e-5);
+        fd_check(d.as_mut(), &x, 1e-5);
+    }
+
+    /// The staged linearization (loads, then the integral) gives the fused model's partials, at
+    /// a tilted inflow (azimuth averaging) over three nodes, whether or not the outputs are given.
+    #[test]
+    fn staged_partials_equal_the_fused_models() {
+        let o = BemOptions::default();
+        let mut fused = AutoDiff::explicit_on(Bem::new(o.clone()).unwrap(), 3).unwrap();
+        let mut staged = Bem::discipline(o.clone(), 3).unwrap();
+        let mut x = vec![28.0, 30.0, 33.0, 75.0, 80.0, 90.0];
+        for v in [0.1163, 1.42e-5, 295.1] {
+            x.extend([v; 3]);
+        }
+        x.extend([0.03, 0.0, -0.05]);
+        x.extend(&o.reference_r);
+        x.extend(&o.reference_chord);
+        x.extend(TABLE_4_TWIST_DEG.iter().map(|d| d.to_radians()));
+        x.push(o.reference_tip);
+        let mut y = vec![0.0; fused.io().output_len()];
+        fused.solve(&x, &mut y).unwrap();
+        let mut a = vec![0.0; fused.pattern().nnz()];
+        let mut b = a.clone();
+        fused.linearize(&x, &y, &mut a).unwrap();
+        staged.linearize(&x, &y, &mut b).unwrap();
+        let mut c = a.clone();
+        staged.linearize(&x, &[], &mut c).unwrap();
+        for k in 0..a.len() {
+            let scale = a[k].abs().max(1e-8);
+            assert!(
+                (a[k] - b[k]).abs() <= 1e-10 * scale,
+                "entry {k}: {} against {}",
+                b[k],
+                a[k]
+            );
+            assert_eq!(b[k], c[k], "entry {k}: outputs given or computed");
+        }
     }
 }
 
@@ -725,8 +839,7 @@ mod bad_input {
     use super::*;
 
     fn table_4(nodes: usize) -> (Box<dyn Discipline>, Vec<f64>) {
-        let d: Box<dyn Discipline> =
-            Box::new(AutoDiff::explicit_on(Bem::new(Default::default()).unwrap(), nodes).unwrap());
+        let d = Bem::discipline(Default::default(), nodes).unwrap();
         let o = BemOptions::default();
         let mut x = vec![30.0; nodes];
         for v in [80.0, 0.1163, 1.42e-5, 295.1, 0.0] {
@@ -813,7 +926,7 @@ mod tilted_inflow {
             ..Default::default()
         })
         .unwrap();
-        Box::new(AutoDiff::explicit_on(bem, 1).unwrap())
+        bem.into_discipline(1).unwrap()
     }
 
     fn inputs(alpha: f64) -> Vec<f64> {
