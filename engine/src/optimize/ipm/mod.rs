@@ -187,6 +187,67 @@ impl Optimizer for Ipm {
         nlp: &mut dyn Nlp,
         observe: &mut dyn FnMut(IterationRecord),
     ) -> StepOutcome {
+        let solver = self.settings.linear_solver;
+        let outcome = self.solve_with(nlp, observe, solver);
+        // faer pivots within supernodes only; a solve it fails is re-run on FERAL, which also
+        // delays pivots across them (a failure either way is reported as such)
+        match outcome {
+            StepOutcome::Concluded {
+                status: Status::Failed,
+                message,
+                iterations,
+            } if solver == LinearSolver::Faer => {
+                match self.solve_with(nlp, observe, LinearSolver::Feral) {
+                    StepOutcome::Concluded {
+                        status,
+                        message: again,
+                        iterations: more,
+                    } => StepOutcome::Concluded {
+                        status,
+                        message: format!(
+                            "{again} (re-solved with linear_solver feral after faer's solve ended: {message})"
+                        ),
+                        iterations: iterations + more,
+                    },
+                    other => other,
+                }
+            }
+            other => other,
+        }
+    }
+
+    fn best_point(&self) -> Point {
+        self.point.clone().unwrap_or(Point {
+            x: Vec::new(),
+            objective: f64::NAN,
+            constraints: Vec::new(),
+            max_violation: f64::NAN,
+        })
+    }
+
+    fn multipliers(&self) -> Vec<f64> {
+        self.multipliers.clone()
+    }
+
+    fn bound_multipliers(&self) -> Option<(Vec<f64>, Vec<f64>)> {
+        self.duals
+            .as_ref()
+            .map(|d| (d.z_lower.clone(), d.z_upper.clone()))
+    }
+
+    fn evaluation_counts(&self) -> (usize, usize) {
+        self.counts
+    }
+}
+
+impl Ipm {
+    /// One whole interior-point solve on the KKT backend `solver`.
+    fn solve_with(
+        &mut self,
+        nlp: &mut dyn Nlp,
+        observe: &mut dyn FnMut(IterationRecord),
+        solver: LinearSolver,
+    ) -> StepOutcome {
         let exact = match self.settings.hessian {
             HessianMode::LimitedMemory => false,
             _ => nlp.hessian_structure().is_some(),
@@ -203,7 +264,7 @@ impl Optimizer for Ipm {
         let has_hessian = bridge.has_hessian();
         let shared = Rc::new(RefCell::new(bridge));
         let mut app = IpoptApplication::new();
-        if self.settings.linear_solver == LinearSolver::Faer {
+        if solver == LinearSolver::Faer {
             app.set_linear_backend_factory(Box::new(|_choice| {
                 Box::new(faer_kkt::FaerLdlt::new(Default::default()))
             }));
@@ -257,29 +318,6 @@ impl Optimizer for Ipm {
             message,
             iterations,
         }
-    }
-
-    fn best_point(&self) -> Point {
-        self.point.clone().unwrap_or(Point {
-            x: Vec::new(),
-            objective: f64::NAN,
-            constraints: Vec::new(),
-            max_violation: f64::NAN,
-        })
-    }
-
-    fn multipliers(&self) -> Vec<f64> {
-        self.multipliers.clone()
-    }
-
-    fn bound_multipliers(&self) -> Option<(Vec<f64>, Vec<f64>)> {
-        self.duals
-            .as_ref()
-            .map(|d| (d.z_lower.clone(), d.z_upper.clone()))
-    }
-
-    fn evaluation_counts(&self) -> (usize, usize) {
-        self.counts
     }
 }
 

@@ -21,11 +21,12 @@ pub enum HessianMode {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum LinearSolver {
-    /// pounce's FERAL: a pivoting multifrontal LDLᵀ, robust on any KKT system.
-    #[default]
+    /// pounce's FERAL: a multifrontal LDLᵀ that also delays pivots between fronts.
     Feral,
-    /// faer's sparse LDLᵀ behind a KKT-aware ordering, without pivoting: 3–4.5× faster per
-    /// factorization on collocation problems, its inertia checked rather than guaranteed.
+    /// faer's supernodal LBLᵀ, Bunch–Kaufman pivoting within each supernode, behind a
+    /// KKT-aware ordering: exact inertia, and 1.5× FERAL's speed on the SRHALE horizon at the
+    /// same iterations. A solve that fails on it is re-run on FERAL.
+    #[default]
     Faer,
 }
 
@@ -62,7 +63,7 @@ impl Default for IpmSettings {
             tolerance: 1e-8,
             constraint_tolerance: 1e-8,
             hessian: HessianMode::Auto,
-            linear_solver: LinearSolver::Feral,
+            linear_solver: LinearSolver::Faer,
             mu_strategy: "monotone".into(),
             warm_start: false,
             print_level: 0,

@@ -1,14 +1,25 @@
-//! `linear_solver: faer`: the interior point's KKT systems factored by faer's sparse LDLᵀ, as a
-//! pounce linear-solver backend (`SparseSymLinearSolverInterface`).
+//! `linear_solver: faer` (the default): the interior point's KKT systems factored by faer's
+//! sparse symmetric-indefinite factorizations, as a pounce linear-solver backend
+//! (`SparseSymLinearSolverInterface`).
 //!
-//! Why written here: pounce's own backend (FERAL) is a general pivoting multifrontal solver and
-//! takes 3–4.5× longer per factorization on collocation KKT systems, and no crate offers an
-//! inertia-revealing sparse LDLᵀ behind pounce's interface. faer does the symbolic and numeric
-//! factorization; this module is the adapter: the matrix layout, an ordering that pairs each
-//! multiplier row with a variable (`ordering`), the inertia count, near-zero pivots, and
-//! refinement. It does not pivot, so its inertia is validated (against dense Bunch–Kaufman in
-//! the tests, and by pounce's own inertia correction) rather than guaranteed: it is opt-in.
+//! Why written here: pounce's own backend (FERAL) is a general pivoting multifrontal solver and,
+//! with its per-factorization scaling and stability diagnostics, takes 1.5× as long on the
+//! SRHALE horizon (same iterations), and no crate offers an inertia-revealing sparse solver
+//! behind pounce's interface. faer does the symbolic and numeric factorization; this module is
+//! the adapter: the matrix layout, an ordering that pairs each multiplier row with a variable
+//! (`ordering`), the inertia count, and refinement.
 //!
+//! Two factorizations:
+//! - **LBLᵀ** (`pivoting`, the default): faer's supernodal factorization with Bunch–Kaufman
+//!   pivoting inside each supernode. `P A Pᵀ = L B Lᵀ` is a congruence whatever pivots are
+//!   taken, so the inertia of the 1×1 and 2×2 blocks of `B` is the matrix's own (Sylvester's
+//!   law). Pivots are not delayed across supernodes, so a poor pivot shows as a large backward
+//!   error, which the refinement and the `Singular` verdict below catch; the optimizer then
+//!   re-runs the solve on FERAL. Measured: the 67 Hock–Schittkowski problems all converge
+//!   under `ipm` with it (62 in FERAL's iterations), and the SRHALE horizon takes the same 83.
+//! - **LDLᵀ** without pivoting, with faer's dynamic regularization (kept for diagnosis): faster
+//!   still, but its inertia is an estimate, described next.
+
 //! # Data layout
 //! pounce hands a CSR-0 *upper* triangle (`EMatrixFormat::CsrFormat0Offset`):
 //! `ia` are `dim+1` row pointers, `ja` column indices `>= row`, sorted and
@@ -18,7 +29,7 @@
 //! exactly what faer's symbolic/numeric Cholesky take with `Side::Lower`. So
 //! `values_array_mut` *is* faer's value array: no conversion per factorization.
 //!
-//! # Numerics
+//! # Numerics of the unpivoted LDLᵀ
 //! faer's sparse LDLᵀ does not pivot. A KKT matrix
 //! `[W+Σ+δw I, Jᵀ; J, −δc I]` (pounce order x, s, c, d) has zero or tiny
 //! diagonal entries, and a fill-reducing ordering can put a constraint row in
@@ -43,8 +54,8 @@
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, CholeskySymbolicParams, LdltRef, SymbolicCholesky,
-    SymbolicCholeskyRaw, SymmetricOrdering,
+    factorize_symbolic_cholesky, CholeskySymbolicParams, IntranodeLbltRef, LdltRef,
+    SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
@@ -108,6 +119,16 @@ pub struct FaerLdltOptions {
     /// legitimate (only the total count is an invariant), and flipping it
     /// factors a different matrix.
     pub sign_regularization: bool,
+    /// Factor by Bunch–Kaufman pivoting within each supernode (faer's intranode LBLᵀ) instead
+    /// of the unpivoted LDLᵀ. The factorization is then a congruence whatever the pivots, so the
+    /// inertia read off the 1×1 and 2×2 blocks is the matrix's own (Sylvester), not an estimate.
+    pub pivoting: bool,
+    /// LBLᵀ: a 1×1 pivot (or a 2×2 block's smaller eigenvalue, about) at or below this in
+    /// magnitude makes the factorization `Singular`. Absolute, as MA57's small-pivot threshold
+    /// `CNTL(2)`: an interior-point KKT matrix grows ill-conditioned by design as μ → 0, so a
+    /// ratio to its norm would convict healthy systems (1e-27 was measured on the SRHALE
+    /// horizon, which converges).
+    pub singular_pivot: f64,
     /// Print one line per factorization to stderr.
     pub verbose: bool,
 }
@@ -124,6 +145,8 @@ impl Default for FaerLdltOptions {
             accept_tol: 1e-9,
             singular_on_tiny_pivot: false,
             sign_regularization: false,
+            pivoting: true,
+            singular_pivot: 1e-20,
             verbose: false,
         }
     }
@@ -165,6 +188,11 @@ pub struct FaerLdlt {
     symbolic: Option<SymbolicCholesky<usize>>,
     fwd: Vec<usize>,
     l_values: Vec<f64>,
+    /// The LBLᵀ's 2×2 block off-diagonals (zero at a 1×1 pivot) and its intranode pivoting
+    /// permutation, forward and inverse.
+    subdiag: Vec<f64>,
+    pivot_fwd: Vec<usize>,
+    pivot_inv: Vec<usize>,
     mem: Option<MemBuffer>,
     signs: Vec<i8>,
     n_neg_structural: usize,
@@ -210,6 +238,9 @@ impl FaerLdlt {
             symbolic: None,
             fwd: Vec::new(),
             l_values: Vec::new(),
+            subdiag: Vec::new(),
+            pivot_fwd: Vec::new(),
+            pivot_inv: Vec::new(),
             mem: None,
             signs: Vec::new(),
             n_neg_structural: 0,
@@ -304,6 +335,9 @@ impl FaerLdlt {
         check_neg_evals: bool,
         n_neg: usize,
     ) -> ESymSolverStatus {
+        if self.opts.pivoting {
+            return self.factor_lblt(symbolic, mem, t0, check_neg_evals, n_neg);
+        }
         let n = self.dim;
         let eps = self.opts.pivot_eps;
         let delta = self.opts.pivot_delta;
@@ -482,6 +516,106 @@ impl FaerLdlt {
         ESymSolverStatus::Success
     }
 
+    /// The pivoting factorization `P A Pᵀ = L B Lᵀ` and the inertia of `B`.
+    fn factor_lblt(
+        &mut self,
+        symbolic: &SymbolicCholesky<usize>,
+        mem: &mut MemBuffer,
+        t0: Instant,
+        check_neg_evals: bool,
+        n_neg: usize,
+    ) -> ESymSolverStatus {
+        let n = self.dim;
+        let (col_ptr, row_idx, values) = (&self.col_ptr, &self.row_idx, &self.values);
+        let (l_values, subdiag) = (&mut self.l_values, &mut self.subdiag);
+        let (fwd, inv) = (&mut self.pivot_fwd, &mut self.pivot_inv);
+        let res = catch_unwind(AssertUnwindSafe(|| {
+            let a = SparseColMatRef::new(
+                SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx),
+                values,
+            );
+            symbolic.factorize_numeric_intranode_lblt(
+                l_values,
+                subdiag,
+                fwd,
+                inv,
+                a,
+                Side::Lower,
+                Par::Seq,
+                MemStack::new(mem),
+                Default::default(),
+            );
+        }));
+        let elapsed = t0.elapsed().as_secs_f64();
+        self.bump(|s| {
+            s.factorizations += 1;
+            s.factor_secs += elapsed;
+        });
+        if res.is_err() {
+            self.bump(|s| s.fatal += 1);
+            return ESymSolverStatus::FatalError;
+        }
+        let SymbolicCholeskyRaw::Supernodal(sn) = symbolic.raw() else {
+            // the symbolic analysis forces supernodes when pivoting
+            self.bump(|s| s.fatal += 1);
+            return ESymSolverStatus::FatalError;
+        };
+        // B's diagonal sits where L's unit diagonal would
+        let cpv = sn.col_ptr_for_val();
+        for k in 0..sn.n_supernodes() {
+            let start = sn.supernode(k).start();
+            let ncols = sn.supernode_end()[k] - start;
+            let nrows = ncols + sn.supernode(k).pattern().len();
+            let block = &self.l_values[cpv[k]..cpv[k + 1]];
+            for jj in 0..ncols {
+                self.piv[start + jj] = block[jj * nrows + jj];
+            }
+        }
+        let (mut neg, mut singular) = (0usize, false);
+        let mut k = 0;
+        while k < n {
+            let (a, b) = (self.piv[k], self.subdiag[k]);
+            let floor = self.opts.singular_pivot;
+            if b == 0.0 {
+                singular |= !a.is_finite() || a.abs() <= floor;
+                neg += usize::from(a < 0.0);
+                k += 1;
+            } else {
+                let c = self.piv.get(k + 1).copied().unwrap_or(f64::NAN);
+                let det = a * c - b * b;
+                // |det| over the block's size: about its smaller eigenvalue
+                let small = det.abs() / (a.abs() + b.abs() + c.abs());
+                singular |= !det.is_finite() || small <= floor;
+                // a 2×2 block of negative determinant has one eigenvalue of each sign
+                neg += if det < 0.0 {
+                    1
+                } else if a < 0.0 {
+                    2
+                } else {
+                    0
+                };
+                k += 2;
+            }
+        }
+        if singular || self.l_values.iter().any(|v| !v.is_finite()) {
+            self.bump(|s| s.singular += 1);
+            return ESymSolverStatus::Singular;
+        }
+        self.neg_evals = neg;
+        if self.opts.verbose {
+            eprintln!(
+                "[faerkkt] lblt n={n} expected_neg={n_neg} neg={neg} check={check_neg_evals} t={:.3}ms",
+                elapsed * 1e3
+            );
+        }
+        if check_neg_evals && neg != n_neg {
+            self.bump(|s| s.wrong_inertia += 1);
+            return ESymSolverStatus::WrongInertia;
+        }
+        self.have_factor = true;
+        ESymSolverStatus::Success
+    }
+
     /// Symbolic analysis (ordering + structure of L) for the stored pattern.
     fn build_symbolic(&mut self) -> ESymSolverStatus {
         let n = self.dim;
@@ -491,6 +625,7 @@ impl FaerLdlt {
         self.have_factor = false;
         let t0 = Instant::now();
         let threshold = match self.opts.factor {
+            _ if self.opts.pivoting => SupernodalThreshold::FORCE_SUPERNODAL,
             FactorKind::Auto => SupernodalThreshold::AUTO,
             FactorKind::Simplicial => SupernodalThreshold::FORCE_SIMPLICIAL,
             FactorKind::Supernodal => SupernodalThreshold::FORCE_SUPERNODAL,
@@ -533,6 +668,7 @@ impl FaerLdlt {
         };
         let req = StackReq::any_of(&[
             symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.factorize_numeric_intranode_lblt_scratch::<f64>(Par::Seq, Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
         ]);
         let Ok(mem) = MemBuffer::try_new(req) else {
@@ -543,6 +679,9 @@ impl FaerLdlt {
             None => (0..n).collect(),
         };
         self.l_values = vec![0.0; symbolic.len_val()];
+        self.subdiag = vec![0.0; n];
+        self.pivot_fwd = vec![0; n];
+        self.pivot_inv = vec![0; n];
         let supernodal = matches!(symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_));
         let l_nnz = symbolic.len_val();
         self.symbolic = Some(symbolic);
@@ -590,6 +729,19 @@ impl FaerLdlt {
             return false;
         };
         let lv = &self.l_values;
+        if self.opts.pivoting {
+            let (sub, fwd, inv) = (&self.subdiag, &self.pivot_fwd, &self.pivot_inv);
+            return catch_unwind(AssertUnwindSafe(|| {
+                let perm = faer::perm::PermRef::new_checked(fwd, inv, n);
+                IntranodeLbltRef::new(symbolic, lv, sub, perm).solve_in_place_with_conj(
+                    Conj::No,
+                    MatMut::from_column_major_slice_mut(x, n, 1),
+                    Par::Seq,
+                    MemStack::new(mem),
+                );
+            }))
+            .is_ok();
+        }
         catch_unwind(AssertUnwindSafe(|| {
             let ldlt = LdltRef::new(symbolic, lv);
             ldlt.solve_in_place_with_conj(

@@ -84,6 +84,10 @@ fn rel_err(x: &[f64], y: &[f64]) -> f64 {
     d / s.max(1e-300)
 }
 
+/// The unpivoted LDLᵀ on every ordering and factor kind, and the pivoting LBLᵀ (always
+/// supernodal) on the KKT pair ordering. LBLᵀ under plain AMD is left out on purpose: AMD can
+/// give a multiplier row a supernode of its own, whose zero diagonal no pivoting within the
+/// supernode can repair (it is reported `Singular`, and the optimizer falls back to FERAL).
 fn all_variants() -> Vec<FaerLdltOptions> {
     let mut v = Vec::new();
     for ordering in [OrderingKind::KktPairs, OrderingKind::Amd] {
@@ -91,11 +95,28 @@ fn all_variants() -> Vec<FaerLdltOptions> {
             v.push(FaerLdltOptions {
                 ordering,
                 factor,
+                pivoting: false,
                 ..Default::default()
             });
         }
     }
+    v.push(FaerLdltOptions {
+        ordering: OrderingKind::KktPairs,
+        ..Default::default()
+    });
     v
+}
+
+#[test]
+fn lblt_under_plain_amd_reports_a_lone_zero_pivot_as_singular() {
+    let (n, m) = (30, 10);
+    let a = random_kkt(n, m, 7, 0.0);
+    let b = vec![1.0; n + m];
+    let o = FaerLdltOptions {
+        ordering: OrderingKind::Amd,
+        ..Default::default()
+    };
+    assert_eq!(solve(&a, &b, m as i32, o).0, ESymSolverStatus::Singular);
 }
 
 #[test]
