@@ -39,6 +39,17 @@ pub struct PartialsCheck {
     pub passed: bool,
 }
 
+/// The largest magnitude among the elements of the variable holding flat element `k`.
+fn var_scale(vars: &[crate::component::Variable], values: &[f64], k: usize) -> f64 {
+    vars.iter()
+        .find(|v| k >= v.offset && k < v.offset + v.size())
+        .map_or(0.0, |v| {
+            values[v.offset..v.offset + v.size()]
+                .iter()
+                .fold(0.0, |m: f64, x| m.max(x.abs()))
+        })
+}
+
 fn var_at(vars: &[crate::component::Variable], k: usize) -> String {
     for v in vars {
         if k >= v.offset && k < v.offset + v.size() {
@@ -134,39 +145,75 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
             }
         };
         for (k, &j) in columns.iter().enumerate() {
-            let (mut xp, mut xm, mut yp, mut ym) = (x0.clone(), x0.clone(), y0.clone(), y0.clone());
             let base = if j < n_in { x0[j] } else { y0[j - n_in] };
-            // relative to the value (a viscosity of 1e-5 Pa·s is not stepped by 1e-6), `h` at zero
-            let step = if base == 0.0 { h } else { h * base.abs() };
-            if j < n_in {
-                xp[j] += step;
-                xm[j] -= step;
+            // two steps: relative to the value (a viscosity of 1e-5 Pa·s is not stepped by 1e-6;
+            // `h` at zero), and, when it is smaller, relative to the variable's largest element,
+            // so that a near-zero element of a time series (the solar power at dawn) is not
+            // stepped below the rounding of the sums it enters. An entry passes at either step:
+            // a wrong derivative disagrees at both.
+            let scale = if j < n_in {
+                var_scale(io.inputs(), &x0, j)
             } else {
-                yp[j - n_in] += step;
-                ym[j - n_in] -= step;
-            }
+                var_scale(io.outputs(), &y0, j - n_in)
+            };
+            let near = if base == 0.0 { h } else { h * base.abs() };
+            let wide = if scale > base.abs() { h * scale } else { near };
             let wrt = if j < n_in {
                 var_at(io.inputs(), j)
             } else {
                 var_at(io.outputs(), j - n_in)
             };
-            let (fp, fm) = match (eval(d, &xp, &yp), eval(d, &xm, &ym)) {
-                (Ok(fp), Ok(fm)) => (fp, fm),
-                (Err(e), _) | (_, Err(e)) => {
-                    check.passed = false;
-                    check.worst = Some((
-                        format!("evaluation failed: {}", e.message),
-                        wrt,
-                        f64::NAN,
-                        f64::NAN,
-                    ));
-                    continue;
+            let mut differences = Vec::with_capacity(2);
+            let mut failed = None;
+            for step in if wide > near {
+                vec![near, wide]
+            } else {
+                vec![near]
+            } {
+                let (mut xp, mut xm, mut yp, mut ym) =
+                    (x0.clone(), x0.clone(), y0.clone(), y0.clone());
+                if j < n_in {
+                    xp[j] += step;
+                    xm[j] -= step;
+                } else {
+                    yp[j - n_in] += step;
+                    ym[j - n_in] -= step;
                 }
-            };
+                match (eval(d, &xp, &yp), eval(d, &xm, &ym)) {
+                    (Ok(fp), Ok(fm)) => differences.push((step, fp, fm)),
+                    (Err(e), _) | (_, Err(e)) => failed = Some(e),
+                }
+            }
+            if differences.is_empty() {
+                let message = failed.map_or_else(String::new, |e| e.message);
+                check.passed = false;
+                check.worst = Some((
+                    format!("evaluation failed: {message}"),
+                    wrt,
+                    f64::NAN,
+                    f64::NAN,
+                ));
+                continue;
+            }
             for i in 0..m {
-                let fd = (fp[i] - fm[i]) / (2.0 * step);
                 let entry = ad[k].get(&i).copied();
                 let a = entry.unwrap_or(0.0);
+                // the closer of the steps' differences, net of the difference's own rounding
+                // error (a few ulps of the values differenced, over the step)
+                let (mut abs, mut fd) = (f64::INFINITY, f64::NAN);
+                for (step, fp, fm) in &differences {
+                    let q = (fp[i] - fm[i]) / (2.0 * step);
+                    if !q.is_finite() {
+                        fd = q;
+                        abs = f64::NAN;
+                        break;
+                    }
+                    let noise = 4.0 * f64::EPSILON * fp[i].abs().max(fm[i].abs()) / (2.0 * step);
+                    let e = ((a - q).abs() - noise).max(0.0);
+                    if e < abs {
+                        (abs, fd) = (e, q);
+                    }
+                }
                 if !(a.is_finite() && fd.is_finite()) {
                     // a NaN would compare as no error at all
                     check.passed = false;
@@ -174,9 +221,6 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
                     check.worst = Some((var_at(io.outputs(), i), wrt.clone(), a, fd));
                     continue;
                 }
-                // the rounding error of the difference itself: a few ulps of the values differenced
-                let noise = 4.0 * f64::EPSILON * fp[i].abs().max(fm[i].abs()) / (2.0 * step);
-                let abs = ((a - fd).abs() - noise).max(0.0);
                 let rel = abs / fd.abs().max(1.0);
                 if entry.is_none() && fd.abs() > tol.max(1e-8) {
                     check

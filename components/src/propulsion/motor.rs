@@ -34,6 +34,10 @@ pub struct MotorOptions {
     pub controller_specific_power: f64,
     /// Controller efficiency.
     pub controller_efficiency: f64,
+    /// Size the motor and controller: their masses from the peak current and power over the
+    /// nodes. Off in a trajectory, where the design is given and a peak over every node would
+    /// be a kinked, dense output nobody reads.
+    pub sizing: bool,
 }
 
 impl Default for MotorOptions {
@@ -45,6 +49,7 @@ impl Default for MotorOptions {
             mass_offset: 0.368,
             controller_specific_power: 22_059.0,
             controller_efficiency: 0.97,
+            sizing: true,
         }
     }
 }
@@ -62,8 +67,8 @@ struct Handles {
     efficiency: Output,
     p_propulsion: Output,
     r0: Output,
-    motor_mass: Output,
-    controller_mass: Output,
+    /// Motor and controller masses, when sizing.
+    masses: Option<(Output, Output)>,
 }
 
 /// The motor and its controller.
@@ -149,14 +154,18 @@ impl ExplicitComponent for Motor {
                 .units("ohm")
                 .describe("winding resistance"),
         );
-        let motor_mass = io.add_output(
-            "motor_mass",
-            VarSpec::scalar(0.0).units("kg").describe("motor mass"),
-        );
-        let controller_mass = io.add_output(
-            "controller_mass",
-            VarSpec::scalar(0.0).units("kg").describe("controller mass"),
-        );
+        let masses = self.options.sizing.then(|| {
+            (
+                io.add_output(
+                    "motor_mass",
+                    VarSpec::scalar(0.0).units("kg").describe("motor mass"),
+                ),
+                io.add_output(
+                    "controller_mass",
+                    VarSpec::scalar(0.0).units("kg").describe("controller mass"),
+                ),
+            )
+        });
         for o in [current, voltage, p_motor, efficiency, p_propulsion] {
             io.declare_partials(o, torque, Sparsity::Diagonal);
             io.declare_partials(o, omega, Sparsity::Diagonal);
@@ -164,12 +173,14 @@ impl ExplicitComponent for Motor {
             io.declare_partials(o, i0, Sparsity::Dense);
         }
         io.declare_partials(r0, i0, Sparsity::Dense);
-        for o in [motor_mass, controller_mass] {
-            io.declare_partials(o, torque, Sparsity::Dense);
-            io.declare_partials(o, kv, Sparsity::Dense);
-            io.declare_partials(o, i0, Sparsity::Dense);
+        if let Some((motor_mass, controller_mass)) = masses {
+            for o in [motor_mass, controller_mass] {
+                io.declare_partials(o, torque, Sparsity::Dense);
+                io.declare_partials(o, kv, Sparsity::Dense);
+                io.declare_partials(o, i0, Sparsity::Dense);
+            }
+            io.declare_partials(controller_mass, omega, Sparsity::Dense);
         }
-        io.declare_partials(controller_mass, omega, Sparsity::Dense);
         self.handles = Some(Handles {
             torque,
             omega,
@@ -181,8 +192,7 @@ impl ExplicitComponent for Motor {
             efficiency,
             p_propulsion,
             r0,
-            motor_mass,
-            controller_mass,
+            masses,
         });
     }
 
@@ -228,9 +238,11 @@ impl ExplicitComponent for Motor {
         let (Some(i_max), Some(p_max)) = (peak_current, peak_power) else {
             return Err(ComputeError::new("the motor has no operating points"));
         };
-        let kv_rpm = kv * (60.0 / (2.0 * std::f64::consts::PI));
-        o[h.motor_mass][0] = i_max / kv_rpm * opt.mass_slope + opt.mass_offset;
-        o[h.controller_mass][0] = p_max / opt.controller_specific_power;
+        if let Some((motor_mass, controller_mass)) = h.masses {
+            let kv_rpm = kv * (60.0 / (2.0 * std::f64::consts::PI));
+            o[motor_mass][0] = i_max / kv_rpm * opt.mass_slope + opt.mass_offset;
+            o[controller_mass][0] = p_max / opt.controller_specific_power;
+        }
         Ok(())
     }
 }

@@ -35,6 +35,11 @@ pub struct AutoDiff<C, K> {
     dual_states: Vec<Dual64>,
     dual_out: Vec<Dual64>,
     plan: HessianPlan,
+    /// Columns to seed per colour of the second-order passes (the first-order colouring, or a
+    /// finer one over the active columns after `restrict_second_order`).
+    hyper_seeds: Vec<Vec<usize>>,
+    /// The declared linearity of each partial, for replanning the second-order passes.
+    second: SecondOrder,
     hyper_in: Vec<HyperDual64>,
     hyper_states: Vec<HyperDual64>,
     hyper_out: Vec<HyperDual64>,
@@ -105,9 +110,12 @@ impl<C, K> AutoDiff<C, K> {
         }
         let (n_in, n_out) = (io.input_len(), io.output_len());
         let plan = HessianPlan::new(&pattern, &second);
+        let hyper_seeds = seeds.clone();
         let zero = HyperDual64::from(0.0);
         Ok(Self {
             plan,
+            hyper_seeds,
+            second,
             hyper_in: vec![zero; n_in],
             hyper_states: vec![zero; if implicit { n_out } else { 0 }],
             hyper_out: vec![zero; n_out],
@@ -129,6 +137,35 @@ impl<C, K> AutoDiff<C, K> {
     /// The wrapped component.
     pub fn component(&self) -> &C {
         &self.component
+    }
+
+    /// Replans the second-order passes over the pattern's entries in the marked columns and
+    /// rows only, recoloured: a constant table input of a vectorized component, or an output
+    /// nobody weighs, then costs no passes.
+    fn restrict_plan(&mut self, columns: &[bool], rows: &[bool]) {
+        let p = &self.pattern;
+        let col = |c: usize| columns.get(c).copied().unwrap_or(true);
+        let row = |r: usize| rows.get(r).copied().unwrap_or(true);
+        let positions: Vec<(usize, usize)> = p
+            .rows
+            .iter()
+            .zip(&p.cols)
+            .filter(|&(&r, &c)| row(r) && col(c))
+            .map(|(&r, &c)| (r, c))
+            .collect();
+        let sub = Pattern::new(p.nrows, p.ncols, positions);
+        let mut seeds = vec![Vec::new(); sub.colours];
+        let mut has_entry = vec![false; sub.ncols];
+        for &c in &sub.cols {
+            has_entry[c] = true;
+        }
+        for (c, &k) in sub.colour.iter().enumerate() {
+            if has_entry[c] {
+                seeds[k].push(c);
+            }
+        }
+        self.plan = HessianPlan::new(&sub, &self.second);
+        self.hyper_seeds = seeds;
     }
 
     fn check_finite(&self, values: &[f64], what: &str) -> Result<(), ComputeError> {
@@ -177,7 +214,7 @@ impl<C, K> AutoDiff<C, K> {
         }
         let pass = &self.plan.passes[k];
         for (colour, first) in [(pass.first, true), (pass.second, false)] {
-            for &c in &self.seeds[colour] {
+            for &c in &self.hyper_seeds[colour] {
                 let d = if c < n_in {
                     &mut self.hyper_in[c]
                 } else {
@@ -364,6 +401,10 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         Some(&self.plan.pattern)
     }
 
+    fn restrict_second_order(&mut self, columns: &[bool], rows: &[bool]) {
+        self.restrict_plan(columns, rows);
+    }
+
     fn second_order_passes(&self) -> usize {
         self.plan.passes.len()
     }
@@ -514,6 +555,10 @@ impl<C: ImplicitComponent> Discipline for AutoDiff<C, ImplicitKind> {
 
     fn hessian_pattern(&self) -> Option<&HessianPattern> {
         Some(&self.plan.pattern)
+    }
+
+    fn restrict_second_order(&mut self, columns: &[bool], rows: &[bool]) {
+        self.restrict_plan(columns, rows);
     }
 
     fn second_order_passes(&self) -> usize {

@@ -221,6 +221,10 @@ impl Discipline for Staged {
         self.full.hessian_pattern()
     }
 
+    fn restrict_second_order(&mut self, columns: &[bool], rows: &[bool]) {
+        self.full.restrict_second_order(columns, rows);
+    }
+
     fn second_order_passes(&self) -> usize {
         self.full.second_order_passes()
     }

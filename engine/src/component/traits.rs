@@ -131,6 +131,13 @@ pub trait Discipline: Send {
     fn hessian_pattern(&self) -> Option<&super::HessianPattern> {
         None
     }
+    /// Limits the second derivatives to pairs of the columns marked in `columns`, in the rows
+    /// (outputs, or residuals) marked in `rows`: the caller holds the other columns constant and
+    /// gives the other rows zero weight, so their second derivatives would be computed and thrown
+    /// away. The [`Discipline::hessian_pattern`] then covers only what is left. It replans from
+    /// the whole pattern each time; call it before reading the pattern. A discipline without the
+    /// notion ignores it.
+    fn restrict_second_order(&mut self, _columns: &[bool], _rows: &[bool]) {}
     /// Hyper-dual passes one weighted Hessian takes.
     fn second_order_passes(&self) -> usize {
         0

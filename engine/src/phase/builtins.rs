@@ -265,8 +265,13 @@ pub fn register(registry: &mut Registry) {
     );
     registry.register_explicit(
         "phase.objective",
-        "a phase objective plus control-rate penalties w·∫u̇² dt",
+        "a phase objective plus control-rate penalty terms",
         |options: PhaseObjectiveOptions| Ok(PhaseObjectiveSum { options, h: None }),
+    );
+    registry.register_explicit(
+        "phase.rate_penalty",
+        "the terms w·(u_{k+1} − u_k)²/(duration·Δτ_k) of a control-rate penalty w·∫u̇² dt",
+        |options: RatePenaltyOptions| Ok(RatePenalty { options, h: None }),
     );
     registry.register_explicit(
         "phase.time",
@@ -306,68 +311,122 @@ pub struct PhaseObjectiveOptions {
     pub base_size: usize,
     /// Units of the base input.
     pub base_units: Option<String>,
-    /// Controls with rate penalties: (name, weight).
-    pub penalties: Vec<(String, f64)>,
-    /// Normalized node times in [0, 1].
-    pub tau: Vec<f64>,
+    /// The penalized controls (each read as its `<control>_rate_penalty` terms).
+    pub penalties: Vec<String>,
+    /// Number of nodes.
+    pub nodes: usize,
 }
 
-/// `J = base + Σ_c w_c ∫ u̇_c² dt`, the rate integral taken by finite differences between nodes:
-/// `Σ_k (u_{k+1} − u_k)² / (duration · Δτ_k)`.
+/// `J = base + Σ_c Σ_k r_c,k`, the base objective plus the rate-penalty terms of
+/// `phase.rate_penalty`: linear, so it adds nothing to the Hessian (a penalty written as one
+/// dense row of every control value would take a second-order pass per pair of them).
 #[derive(Clone, Debug)]
 pub struct PhaseObjectiveSum {
     options: PhaseObjectiveOptions,
-    h: Option<(Input, Input, Vec<Input>, Output)>,
+    h: Option<(Input, Vec<Input>, Output)>,
 }
 
 impl ExplicitComponent for PhaseObjectiveSum {
     fn setup(&mut self, io: &mut Io) {
-        let n = self.options.tau.len();
-        let d = io.add_input("duration", VarSpec::scalar(1.0).units("s"));
+        let terms = self.options.nodes.saturating_sub(1);
         let base = io.add_input(
             &self.options.base,
             VarSpec::vector(self.options.base_size.max(1), 0.0)
                 .maybe_units(self.options.base_units.as_deref()),
         );
-        let controls: Vec<Input> = self
+        let penalties: Vec<Input> = self
             .options
             .penalties
             .iter()
-            .map(|(c, _)| io.add_input(c, VarSpec::vector(n, 0.0).units("*")))
+            .map(|c| io.add_input(&format!("{c}_rate_penalty"), VarSpec::vector(terms, 0.0)))
             .collect();
         let j = io.add_output(
             "phase_objective",
             VarSpec::scalar(0.0).describe("objective with control-rate penalties"),
         );
-        io.declare_constant_partials(j, base, Sparsity::Dense);
-        io.declare_partials(j, d, Sparsity::Dense);
-        for &c in &controls {
-            io.declare_partials(j, c, Sparsity::Dense);
+        let at = self.options.base_index;
+        io.declare_constant_partials(
+            j,
+            base,
+            Sparsity::Coo {
+                rows: vec![0],
+                cols: vec![at],
+            },
+        );
+        for &p in &penalties {
+            io.declare_constant_partials(j, p, Sparsity::Dense);
         }
-        self.h = Some((d, base, controls, j));
+        self.h = Some((base, penalties, j));
     }
 
     fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
-        let (d, base, controls, j) = self
+        let (base, penalties, j) = self
             .h
             .as_ref()
             .ok_or_else(|| ComputeError::new("setup not run"))?;
-        let duration = i.scalar(*d);
-        let tau = &self.options.tau;
         let mut total = i[*base][self.options.base_index];
-        for (h, (_, w)) in controls.iter().zip(&self.options.penalties) {
-            let u = &i[*h];
-            let mut sum = S::constant(0.0);
-            for k in 0..u.len().saturating_sub(1) {
-                let dt = tau[k + 1] - tau[k];
-                if dt > 0.0 {
-                    let du = u[k + 1] - u[k];
-                    sum += du * du / dt;
-                }
+        for &p in penalties {
+            for &r in &i[p] {
+                total += r;
             }
-            total += sum / duration * *w;
         }
         o.set(*j, total);
+        Ok(())
+    }
+}
+
+/// Options of `phase.rate_penalty`.
+#[derive(Clone, Debug, Default, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct RatePenaltyOptions {
+    /// The control.
+    pub control: String,
+    /// Weight `w` of `w ∫ u̇² dt`, with `u` in the control's units.
+    pub weight: f64,
+    /// Normalized node times in [0, 1].
+    pub tau: Vec<f64>,
+}
+
+/// The terms `w (u_{k+1} − u_k)² / (duration · Δτ_k)` of a control-rate penalty, the integral of
+/// `u̇²` by differences between nodes (zero across a repeated node). Each term reads two
+/// neighbouring values, so its second derivatives colour in a few passes whatever the node count.
+#[derive(Clone, Debug)]
+pub struct RatePenalty {
+    options: RatePenaltyOptions,
+    h: Option<(Input, Input, Output)>,
+}
+
+impl ExplicitComponent for RatePenalty {
+    fn setup(&mut self, io: &mut Io) {
+        let n = self.options.tau.len();
+        let terms = n.saturating_sub(1);
+        let d = io.add_input("duration", VarSpec::scalar(1.0).units("s"));
+        let u = io.add_input(&self.options.control, VarSpec::vector(n, 0.0).units("*"));
+        let r = io.add_output(
+            &format!("{}_rate_penalty", self.options.control),
+            VarSpec::vector(terms, 0.0).describe("rate-penalty terms, one per node interval"),
+        );
+        let (rows, cols): (Vec<usize>, Vec<usize>) =
+            (0..terms).flat_map(|k| [(k, k), (k, k + 1)]).unzip();
+        io.declare_partials(r, u, Sparsity::Coo { rows, cols });
+        io.declare_partials(r, d, Sparsity::Dense);
+        self.h = Some((d, u, r));
+    }
+
+    fn compute<S: Scalar>(&self, i: &Inputs<S>, o: &mut Outputs<S>) -> Result<(), ComputeError> {
+        let (d, u, r) = self.h.ok_or_else(|| ComputeError::new("setup not run"))?;
+        let duration = i.scalar(d);
+        let (tau, w) = (&self.options.tau, self.options.weight);
+        let u = &i[u];
+        for k in 0..u.len().saturating_sub(1) {
+            let dt = tau[k + 1] - tau[k];
+            o[r][k] = if dt > 0.0 {
+                let du = u[k + 1] - u[k];
+                du * du / (duration * dt) * w
+            } else {
+                S::constant(0.0)
+            };
+        }
         Ok(())
     }
 }

@@ -389,11 +389,19 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
         None => None,
     };
     if !penalties.is_empty() {
+        for (c, w) in &penalties {
+            spec.components.push(builtin(
+                &format!("phase_rate_penalty_{c}"),
+                "phase.rate_penalty",
+                json!({ "control": c, "weight": w, "tau": g.tau }),
+            ));
+        }
+        let names: Vec<&String> = penalties.iter().map(|(c, _)| c).collect();
         spec.components.push(builtin(
             "phase_objective",
             "phase.objective",
             json!({ "base": base, "base_index": base_index, "base_size": base_size,
-                    "base_units": base_units, "penalties": penalties, "tau": g.tau }),
+                    "base_units": base_units, "penalties": names, "nodes": g.tau.len() }),
         ));
         name = "phase_objective".into();
     }

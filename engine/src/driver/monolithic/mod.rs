@@ -226,6 +226,45 @@ impl<'a> MonolithicProblem<'a> {
                 _ => Objective::Variable(v),
             },
         };
+        // second derivatives only where they can count: among the columns that move with the
+        // variables (a table input held constant, a propeller's CT(J) in a trajectory, would cost
+        // passes for nothing) and in the rows that reach the objective or a constraint (a motor's
+        // mass, the peak current over every node, is a dense row a trajectory never reads)
+        let mut used = vec![false; nglob];
+        used[og] = true;
+        for &g in constraint_globals
+            .iter()
+            .chain(kept.iter().map(|k| &k.global))
+        {
+            used[g] = true;
+        }
+        let mut plans: Vec<(usize, Vec<bool>, Vec<bool>)> = Vec::new();
+        for &c in chain.order().iter().rev() {
+            let slot = &core.slots[c];
+            let implicit = slot.discipline.kind() == Kind::Implicit;
+            let rows: Vec<bool> = (0..slot.output_len)
+                .map(|r| implicit || used[slot.output_offset + r])
+                .collect();
+            let cols: Vec<bool> = chain
+                .columns(c)
+                .iter()
+                .map(|&(g, _)| g != usize::MAX && !chain.entries(g).is_empty())
+                .collect();
+            if rows.iter().any(|&r| r) {
+                for &(g, _) in chain.columns(c) {
+                    if g != usize::MAX {
+                        used[g] = true;
+                    }
+                }
+            }
+            plans.push((c, cols, rows));
+        }
+        for (c, cols, rows) in &plans {
+            model.core.slots[*c]
+                .discipline
+                .restrict_second_order(cols, rows);
+        }
+        let core = &model.core;
         let hess = HessianPullback::new(core, &chain);
         let hess_buffers = core
             .slots
