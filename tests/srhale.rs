@@ -284,3 +284,62 @@ fn orbit_day_writes_its_plots() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The path sub-problem on the full SRHALE model (issue #7): one 75-step horizon, and a short
+/// receding-horizon chain of them.
+mod path {
+    use super::common;
+
+    /// One horizon from the steady orbit at dawn converges with every bound and path constraint
+    /// met, and its energy balance closes: the controls are held over each 15 s step, so the
+    /// battery's energy at each step's end is the start's less the sum of the held powers
+    /// times 15 s, to the collocation's accuracy (exact for a constant rate).
+    #[test]
+    fn one_horizon_converges_inside_every_bound_and_closes_its_energy_balance() {
+        let r = common::run("srhale/path_horizon.yaml", &[]);
+        assert_eq!(r.status, "converged", "{}", r.message);
+        for (name, c) in &r.constraints {
+            assert!(c.satisfied, "{name} violated: {:?}", c.value);
+        }
+        let e = &r.design_variables["E_batt"];
+        let p = &r.design_variables["P_battery_segments"];
+        assert_eq!((e.len(), p.len()), (226, 75));
+        let mut expected = e[0];
+        for (k, &pk) in p.iter().enumerate() {
+            expected -= pk * 15.0;
+            let got = e[3 * (k + 1)];
+            // 1e-6 of the battery's 135 MJ capacity
+            assert!(
+                (got - expected).abs() < 135.0,
+                "step {k}: {got} J against {expected} J"
+            );
+        }
+        // the battery stays between empty and full, the altitude inside its band
+        let e_max = 125.0 * 300.0 * 3600.0;
+        assert!(e.iter().all(|&v| (0.0..=e_max).contains(&v)));
+        assert!(r.design_variables["h"]
+            .iter()
+            .all(|&h| (18_288.0 - 1e-3..=27_432.0).contains(&h)));
+    }
+
+    /// Four receding horizons over 25 minutes: each converges, the stitched trajectory meets
+    /// the dynamics at every node and starts from the steady orbit.
+    #[test]
+    fn a_short_receding_horizon_chain_stitches_a_flyable_path() {
+        let r = common::run(
+            "srhale/path_day.yaml",
+            &["phase.duration=1500", "phase.transcription.segments=100"],
+        );
+        assert_eq!(r.status, "converged", "{}", r.message);
+        let horizons = r.metrics["horizons"].as_array().unwrap();
+        assert_eq!(horizons.len(), 4);
+        // the stitched trajectory, evaluated on the whole phase's model: every defect and
+        // path constraint within the optimizer's tolerance (scaled)
+        for (name, c) in &r.constraints {
+            assert!(c.satisfied, "{name} violated: {:?}", c.value);
+        }
+        assert_eq!(r.design_variables["h"][0], 18_288.0);
+        assert_eq!(r.design_variables["E_batt"][0], 2.7e7);
+        assert_eq!(r.design_variables["h"].len(), 301);
+    }
+}

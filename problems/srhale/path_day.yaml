@@ -1,0 +1,90 @@
+name: srhale_path_day
+description: >
+  The paper's path optimization (../shared/PAPER_MODELS.md, sub-problem 3) over the whole day on
+  the full SRHALE model, as path_horizon.yaml poses one horizon: 24 h from dawn on 2017-12-21 at
+  15 s steps, solved as a receding horizon of 75-step horizons, keeping 10 steps and shifting
+  10, each warm-started from the last. The first horizon starts from the steady orbit at h_min
+  with the battery at 20 %. Shorten it for a quick check with
+  `--set phase.duration=3000 --set phase.transcription.segments=200`.
+phase:
+  transcription: { type: radau, segments: 5760, order: 3 }
+  duration: 86400.0
+  # dawn at 18,288 m (geometric zenith 90°), 7.27 h local standard time
+  initial_time: 26160.0
+  components:
+    - name: clock
+      type: expr
+      options:
+        exprs: ["time_of_day = time"]
+        variables: { time: { units: s }, time_of_day: { units: s } }
+    - name: sun
+      type: solar.position
+      options: { latitude: 35.0, longitude: -106.6, height: 18288.0, date: [2017, 12, 21] }
+    - { name: atmosphere, type: atmosphere.us76 }
+    - { name: sky, type: solar.clear_sky, options: { date: [2017, 12, 21] } }
+    - { name: attitude, type: solar.obliquity }
+    - { name: panels, type: solar.panels }
+    - { name: aero, type: aero.srhale_wing }
+    - { name: dynamics, type: dynamics.point_mass }
+    - name: propellers
+      type: propulsion.propeller_curves
+      options: { propellers: 4 }
+    - name: motor
+      type: motor.dc_first_order
+      options: { sizing: false }
+      promotes: [torque, omega, Kv, I0, current]
+    - name: bus
+      type: expr
+      options:
+        exprs: ["P_propulsion = motors*P_one_motor"]
+        variables:
+          motors: { shape: [], default: [4.0] }
+          P_one_motor: { units: W }
+          P_propulsion: { units: W }
+    - { name: power, type: energy.balance }
+    - { name: battery, type: battery }
+    - name: mission
+      type: expr
+      options:
+        exprs:
+          - "radius2 = (x^2 + y^2)/1.0e6"
+          - "charge_room = (E_max - E_batt)/3.6e6"
+          - "energy_mj = E_total/1.0e6"
+        variables:
+          x: { units: m }
+          y: { units: m }
+          E_max: { units: J, shape: [] }
+          E_batt: { units: J }
+          E_total: { units: J }
+  states:
+    x: { rate: xdot, initial: 3000.0, guess: "3000*cos(0.011693*(t - 26160))", units: m, ref: 1000.0 }
+    y: { rate: ydot, initial: 0.0, guess: "3000*sin(0.011693*(t - 26160))", units: m, ref: 1000.0 }
+    h: { rate: hdot, initial: 18288.0, lower: 18288.0, upper: 27432.0, guess: [18288.0], units: m, ref: 1000.0 }
+    V: { rate: Vdot, initial: 35.08, lower: 10.0, upper: 100.0, guess: [35.08], units: m/s }
+    gamma: { rate: gammadot, initial: 0.0, lower: -0.0872664626, upper: 0.0872664626, guess: [0.0], units: rad }
+    psi: { rate: psidot, initial: 1.5707963268, guess: "pi/2 + 0.011693*(t - 26160)", units: rad }
+    # 20 % of E_max = 125 kg · 300 Wh/kg
+    E_batt: { rate: E_batt_dot, initial: 2.7e7, lower: 0.0, guess: [2.7e7], units: J, ref: 1.0e7 }
+  controls:
+    alpha: { hold: true, lower: -0.0872664626, upper: 0.1483529864, guess: [0.0449476], units: rad, rate_penalty: 1.0 }
+    phi: { hold: true, lower: -0.0872664626, upper: 0.0872664626, guess: [0.0418], units: rad, rate_penalty: 1.0 }
+    omega: { hold: true, lower: 10.0, upper: 250.0, guess: [90.0], units: rad/s, ref: 100.0, rate_penalty: 1.0e-6 }
+    P_battery: { hold: true, guess: [4200.0], units: W, ref: 1000.0 }
+  path_constraints:
+    radius2: { upper: 9.0 }
+    CL: { lower: 0.0, upper: 1.1 }
+    P_total: { lower: 0.0, ref: 1000.0 }
+    charge_room: { lower: 0.0, ref: 10.0 }
+  objective: { integral: energy_mj, maximize: true, ref: 1.0e5 }
+inputs:
+  ozone_column: 0.25      # atm-cm, above the aircraft (solar.clear_sky's SMARTS calibration)
+  water_column: 0.0005    # cm of precipitable water
+  mass: 425.0
+  battery_mass: 125.0
+  Kv: 2.0                 # rad/s per V
+  I0: 1.0                 # A
+connections:
+  - { from: motor.P_propulsion, to: P_one_motor }
+outputs: [E_total, soc, P_solar, P_propulsion, P_total, thrust, J, CL, current]
+driver: { type: receding_horizon, horizon: 75, keep: 10, shift: 10 }
+optimizer: { type: ipm, tolerance: 1.0e-8, max_iterations: 500 }
