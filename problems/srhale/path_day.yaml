@@ -75,6 +75,8 @@ phase:
     CL: { lower: 0.0, upper: 1.1 }
     P_total: { lower: 0.0, ref: 1000.0 }
     charge_room: { lower: 0.0, ref: 10.0 }
+    # the propellers drive, they do not windmill to charge the battery
+    torque: { lower: 0.0, ref: 10.0 }
   objective: { integral: energy_mj, maximize: true, ref: 1.0e5 }
 inputs:
   ozone_column: 0.25      # atm-cm, above the aircraft (solar.clear_sky's SMARTS calibration)
@@ -85,6 +87,15 @@ inputs:
   I0: 1.0                 # A
 connections:
   - { from: motor.P_propulsion, to: P_one_motor }
-outputs: [E_total, soc, P_solar, P_propulsion, P_total, thrust, J, CL, current]
+outputs: [E_total, soc, P_solar, P_propulsion, P_total, thrust, J, CL, current, zenith]
+# the paper's four modes, read off the optimized path: a stretch under 15 minutes (a phugoid's
+# swing) joins its neighbour
+flight_modes:
+  min_duration: 900.0
+  modes:
+    - { name: night, when: ["zenith >= pi/2"] }
+    - { name: climb, when: ["gamma >= 0.002", "h >= 18400"] }
+    - { name: descent, when: ["gamma <= -0.002", "h >= 18400"] }
+    - { name: charge }
 driver: { type: receding_horizon, horizon: 75, keep: 10, shift: 10 }
 optimizer: { type: ipm, tolerance: 1.0e-8, max_iterations: 500 }

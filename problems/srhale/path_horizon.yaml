@@ -81,6 +81,8 @@ phase:
     CL: { lower: 0.0, upper: 1.1 }
     P_total: { lower: 0.0, ref: 1000.0 }
     charge_room: { lower: 0.0, ref: 10.0 }
+    # the propellers drive, they do not windmill to charge the battery
+    torque: { lower: 0.0, ref: 10.0 }
   objective: { integral: energy_mj, maximize: true, ref: 1.0e5 }
 inputs:
   ozone_column: 0.25      # atm-cm, above the aircraft (solar.clear_sky's SMARTS calibration)

@@ -218,13 +218,16 @@ impl ExplicitComponent for Motor {
             let current = i0 + kv * q;
             let voltage = w / kv + current * r0;
             let power = voltage * current;
-            if power.value() <= 0.0 {
+            // a windmilling propeller (Q < 0) drives the motor as a generator: the same
+            // equations hold with the current reversed, so an optimizer's trial point there is a
+            // value, not a failure (a path that must not regenerate bounds the torque at zero)
+            if !power.value().is_finite() || power.value() == 0.0 {
                 return Err(ComputeError::new(format!(
-                    "node {k}: the motor draws no power (Q = {} N·m, ω = {} rad/s gives v·i = {} W); \
-                     the first-order model holds for a driven propeller",
+                    "node {k}: the motor's electrical power is {} W (Q = {} N·m, ω = {} rad/s), \
+                     so its efficiency is undefined",
+                    power.value(),
                     q.value(),
-                    w.value(),
-                    power.value()
+                    w.value()
                 )));
             }
             o[h.current][k] = current;
@@ -283,12 +286,25 @@ mod tests {
         }
     }
 
+    /// A windmilling propeller drives the motor as a generator: negative current and power,
+    /// finite partials (an optimizer's trial point, not a failure). Exactly zero electrical
+    /// power leaves the efficiency undefined and is a clear error.
     #[test]
-    fn a_motor_that_draws_no_power_is_a_clear_error() {
+    fn generator_mode_has_values_and_zero_power_is_a_clear_error() {
         let mut d = AutoDiff::explicit(Motor::new(Default::default()).unwrap()).unwrap();
         let mut y = [0.0; 8];
-        let e = d.solve(&[-50.0, 100.0, 5.0, 1.0], &mut y).unwrap_err();
-        assert!(e.message.contains("draws no power"), "{}", e.message);
+        d.solve(&[-5.0, 100.0, 5.0, 1.0], &mut y).unwrap();
+        // i = 1 + 5·(−5) = −24 A, v = 20 + (−24)·0.0467 V, P = v·i < 0
+        assert!((y[0] + 24.0).abs() < 1e-12, "current {}", y[0]);
+        assert!(y[2] < 0.0, "power {}", y[2]);
+        fd_check(&mut d, &[-5.0, 100.0, 5.0, 1.0], 1e-6);
+        // Q = −I0/Kv gives i = 0
+        let e = d.solve(&[-0.2, 100.0, 5.0, 1.0], &mut y).unwrap_err();
+        assert!(
+            e.message.contains("efficiency is undefined"),
+            "{}",
+            e.message
+        );
         assert!(Motor::new(MotorOptions {
             controller_efficiency: 1.2,
             ..Default::default()

@@ -6,6 +6,7 @@
 
 mod analysis;
 mod atc;
+pub mod flight_modes;
 mod gauss_seidel;
 mod mdf;
 mod monolithic;
@@ -120,6 +121,7 @@ impl Problem {
             None => None,
         };
         check_plots(&spec, phase.as_ref(), &source)?;
+        check_flight_modes(&spec, phase.as_ref(), &source)?;
         let simulation = match &original.simulation {
             Some(_) => Some(SimulationPlan::resolve(&original, registry, &source)?),
             None => None,
@@ -212,6 +214,25 @@ impl Problem {
             DriverSpec::Atc(a) => atc::run(self, &a, options),
             DriverSpec::Simulate(s) => simulate::run(self, &s, options),
         };
+        if let Some(fm) = &self.spec.flight_modes {
+            let series = report.timeseries.clone().or_else(|| self.timeseries());
+            let modes = series.map(|ts| flight_modes::classify(fm, &ts));
+            let value = match modes {
+                Some(Ok(stretches)) => {
+                    let mut hours = indexmap::IndexMap::<String, f64>::new();
+                    for s in &stretches {
+                        *hours.entry(s.name.clone()).or_default() += s.hours;
+                    }
+                    serde_json::json!({ "stretches": stretches, "hours": hours })
+                }
+                Some(Err(e)) => serde_json::json!({ "error": e }),
+                None => serde_json::json!({ "error": "the run has no time series" }),
+            };
+            if !report.metrics.is_object() {
+                report.metrics = serde_json::json!({});
+            }
+            report.metrics["flight_modes"] = value;
+        }
         report.wall_time_s = start.elapsed().as_secs_f64();
         report.warnings = self.model.warnings.clone();
         // on top of what a driver counted in models of its own (ATC elements)
@@ -231,6 +252,35 @@ impl Problem {
             .map(|(k, s)| (s.name.clone(), self.model.core.source_values(k).to_vec()))
             .collect()
     }
+}
+
+/// The columns a run's time series will have: a phase's, the requested outputs, and a
+/// simulation's mode.
+fn series_columns(spec: &ProblemSpec, layout: Option<&crate::phase::PhaseLayout>) -> Vec<String> {
+    let mut columns: Vec<String> = layout.map(|l| l.columns.clone()).unwrap_or_default();
+    columns.extend(spec.outputs.iter().cloned());
+    if matches!(spec.driver, DriverSpec::Simulate(_)) {
+        columns.push("mode".into());
+    }
+    columns
+}
+
+/// Checks that every flight-mode condition reads columns the time series will have.
+fn check_flight_modes(
+    spec: &ProblemSpec,
+    layout: Option<&crate::phase::PhaseLayout>,
+    map: &SourceMap,
+) -> Result<(), SetupError> {
+    let Some(fm) = &spec.flight_modes else {
+        return Ok(());
+    };
+    flight_modes::validate(fm, &series_columns(spec, layout)).map_err(|(m, c, message)| {
+        SetupError::Invalid {
+            location: map.locate(&format!("flight_modes.modes[{m}].when[{c}]")),
+            component: None,
+            message,
+        }
+    })
 }
 
 /// Checks that every plot draws columns the time series will have.

@@ -153,10 +153,14 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         let mut attempts = 0;
         for attempt in 0..rh.attempts.max(1) {
             attempts = attempt + 1;
+            // the ladder: the previous horizon shifted (with its multipliers when asked), then
+            // its primal values alone with a fresh barrier, then the file's own guesses, then
+            // the shifted primal values at a looser tolerance
             let mut s = spec.clone();
-            if attempt >= 2 {
+            if attempt >= 3 {
                 s.optimizer = s.optimizer.loosened(100.0);
             }
+            let shifted_primal = attempt != 2;
             let warm_duals = match (&previous_duals, attempt) {
                 (Some((d, prev_steps)), 0) if rh.warm_start == HorizonWarmStart::PrimalDual => {
                     s.optimizer = s.optimizer.warm_started();
@@ -171,7 +175,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                     break;
                 }
             };
-            if attempt == 0 {
+            if shifted_primal {
                 if let Some(prev) = &previous {
                     warm_start(&mut sub, &names, prev, rh.shift);
                 }

@@ -233,7 +233,9 @@ pub struct RecedingHorizonSpec {
     pub keep: usize,
     /// Steps the window advances between horizons.
     pub shift: usize,
-    /// Attempts per horizon before the run stops (warm start, cold start, looser tolerance).
+    /// Attempts per horizon before the run stops: the previous horizon shifted (with its
+    /// multipliers under `primal_dual`), its primal values alone with a fresh barrier, the
+    /// file's own guesses, then the shifted values at a 100× looser tolerance.
     #[serde(default = "default_attempts")]
     pub attempts: usize,
     /// What each horizon takes from the last one.
@@ -253,7 +255,7 @@ pub enum HorizonWarmStart {
 }
 
 fn default_attempts() -> usize {
-    3
+    4
 }
 
 /// The starting values of a monolithic NLP's output variables.

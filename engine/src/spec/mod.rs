@@ -21,7 +21,9 @@ pub use phase::{
     guess_values, ControlSpec, DurationSpec, Guess, ParameterSpec, PhaseObjective, PhaseSpec,
     StateSpec, TranscriptionSpec,
 };
-pub use simulation::{ModeSpec, PlotSpec, SimulationSpec, TransitionSpec};
+pub use simulation::{
+    FlightModeSpec, FlightModesSpec, ModeSpec, PlotSpec, SimulationSpec, TransitionSpec,
+};
 pub use values::{ValueSpec, Values};
 
 use indexmap::IndexMap;
@@ -82,6 +84,10 @@ pub struct ProblemSpec {
     /// PNG figures drawn from the time series after a run.
     #[serde(default)]
     pub plots: Vec<PlotSpec>,
+    /// Flight modes classified from the time series after a run (reported in
+    /// `metrics.flight_modes`).
+    #[serde(default)]
+    pub flight_modes: Option<FlightModesSpec>,
     /// Facts about the problem for tests and reports (published optimum, source).
     #[serde(default)]
     pub metadata: Metadata,

@@ -80,3 +80,28 @@ pub struct PlotSpec {
     #[serde(default)]
     pub equal_aspect: bool,
 }
+
+/// The flight modes read off a finished trajectory (a reusable analysis of the time series):
+/// each node takes the first mode whose conditions all hold, runs of one mode become stretches,
+/// and a stretch shorter than `min_duration` joins the one before it.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FlightModesSpec {
+    /// The modes in priority order.
+    pub modes: Vec<FlightModeSpec>,
+    /// Shortest stretch kept, s (a phugoid's flicker between climb and descent is not a mode).
+    #[serde(default)]
+    pub min_duration: f64,
+}
+
+/// One flight mode: its name and when a node is in it.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FlightModeSpec {
+    /// The mode's name.
+    pub name: String,
+    /// Conditions over the time series' columns (`"hdot >= 0.1"`), all of which hold in the
+    /// mode; none makes it the default.
+    #[serde(default)]
+    pub when: Vec<String>,
+}
