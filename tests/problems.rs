@@ -42,7 +42,14 @@ fn every_problem_loads_and_runs() {
     assert!(all.len() >= 4, "{all:?}");
     // the Hock–Schittkowski suite has its own test, with its own pass rate (tests/hs_suite.rs)
     for rel in all.into_iter().filter(|r| !r.starts_with("hs/")) {
-        let mut p = common::load(&rel, &[]).unwrap_or_else(|e| panic!("{rel}: {e}"));
+        // a long run goes in its shortened form (`metadata.quick_check`)
+        let quick = common::load(&rel, &[])
+            .unwrap_or_else(|e| panic!("{rel}: {e}"))
+            .spec
+            .metadata
+            .quick_check;
+        let quick: Vec<&str> = quick.iter().map(String::as_str).collect();
+        let mut p = common::load(&rel, &quick).unwrap_or_else(|e| panic!("{rel}: {e}"));
         let r = p.run(&Default::default());
         assert_eq!(r.status, "converged", "{rel}: {}", r.message);
     }

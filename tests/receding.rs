@@ -117,3 +117,50 @@ fn multipliers_warm_start_the_next_horizon() {
     // the same end-effect bound as the unconstrained chain above
     assert!((all.objective.unwrap().value - dual.0).abs() < 1e-3);
 }
+
+/// A horizon that cannot be solved stops the chain with where it happened, and the steps never
+/// solved are NaN in the report, not the file's guesses posing as a flown trajectory.
+#[test]
+fn a_failed_horizon_stops_the_chain_and_leaves_the_rest_unflown() {
+    // the regulator with a constraint that no x meets after t = 10 s
+    let text = r#"
+name: regulator_wall
+phase:
+  transcription: { type: radau, segments: 200, order: 3 }
+  duration: 20.0
+  components:
+    - name: dynamics
+      type: expr
+      options:
+        exprs: ["xdot = u", "L = x^2 + u^2", "late = max(time - 10, 0) - 0*x"]
+        variables: { time: { units: s } }
+  states:
+    x: { rate: xdot, initial: 1.0, guess: [1.0, 0.0] }
+  controls:
+    u: { guess: [-1.0, 0.0] }
+  path_constraints:
+    late: { upper: 0.0 }
+  objective: { integral: L }
+driver: { type: receding_horizon, horizon: 50, keep: 10, shift: 10, attempts: 2 }
+optimizer: { type: ipm, tolerance: 1.0e-10, max_iterations: 200 }
+"#;
+    let mut p = common::from_text(text).unwrap();
+    let r = p.run(&Default::default());
+    assert_eq!(r.status, "failed", "{}", r.message);
+    // the first horizon that reaches past t = 10 s is the 6th (index 5: 5 s + 5 s window)
+    let failed = r.metrics["failed_horizon"].as_u64().unwrap();
+    assert!(
+        r.message.contains(&format!("stopped at horizon {failed}")),
+        "{}",
+        r.message
+    );
+    assert!((1..=6).contains(&failed), "failed at {failed}");
+    let until = r.metrics["flown_until_s"].as_f64().unwrap();
+    assert!(until > 0.0 && until <= 10.0, "flown until {until} s");
+    let x = &r.design_variables["x"];
+    assert!(
+        x[0] == 1.0 && x.last().unwrap().is_nan(),
+        "{:?}",
+        &x[x.len() - 3..]
+    );
+}

@@ -259,7 +259,14 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         }
         start += rh.shift;
     }
-    finish(problem, &names, &stitched, records, failure)
+    finish(
+        problem,
+        &names,
+        &stitched,
+        records,
+        failure,
+        (phase.initial_time, step, per),
+    )
 }
 
 /// Sets the horizon's state and control guesses to the previous solution shifted by `shift`
@@ -320,25 +327,35 @@ fn shift_duals(previous: &super::NamedDuals, steps: usize, shift: usize) -> supe
     }
 }
 
-/// Evaluates the stitched trajectory on the whole phase's model and reports it.
+/// Evaluates the stitched trajectory on the whole phase's model and reports it; `grid` is the
+/// phase's start time, its step and the state nodes per step.
 fn finish(
     problem: &mut Problem,
     names: &[(String, usize, bool)],
     stitched: &[Vec<f64>],
     records: Vec<HorizonRecord>,
     failure: Option<(usize, String)>,
+    grid: (f64, f64, usize),
 ) -> Report {
     for ((name, _, _), values) in names.iter().zip(stitched) {
         if let Ok(r) = problem.model.core.resolve(name) {
             let g = problem.model.core.global_range(&r);
             for (dst, &v) in problem.model.core.values[g].iter_mut().zip(values) {
-                if v.is_finite() {
+                // after a failed horizon the steps never solved stay NaN in the report and the
+                // time series, so the file's guesses cannot pass for a flown trajectory
+                if v.is_finite() || failure.is_some() {
                     *dst = v;
                 }
             }
         }
     }
     let evaluation = problem.model.run();
+    // the time the stitched trajectory reaches: its first state's last solved node, which is
+    // a step boundary (the failed horizon's start)
+    let flown_until = stitched.first().and_then(|v| {
+        let k = v.iter().rposition(|x| x.is_finite())?;
+        Some(grid.0 + (k / grid.2) as f64 * grid.1)
+    });
     let (status, message) = match (&failure, &evaluation) {
         (Some((index, m)), _) => (
             "failed".to_string(),
@@ -372,6 +389,7 @@ fn finish(
         "horizons": records,
         "max_defect": max_defect,
         "failed_horizon": failure.as_ref().map(|f| f.0),
+        "flown_until_s": flown_until,
     });
     report
 }

@@ -103,6 +103,10 @@ pub struct Metadata {
     /// The published optimal point, by design-variable name.
     #[serde(default)]
     pub known_solution: IndexMap<String, Values>,
+    /// `--set` overrides for a quick check of a long run (a shortened day): the test that runs
+    /// every shipped problem applies them.
+    #[serde(default)]
+    pub quick_check: Vec<String>,
     /// Where the problem and its solution are published.
     #[serde(default)]
     pub reference: String,
