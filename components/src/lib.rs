@@ -9,6 +9,7 @@ pub mod atmosphere;
 pub mod dynamics;
 pub mod energy;
 pub mod expr;
+pub mod mission;
 mod options;
 pub mod propulsion;
 pub mod sellar;
@@ -50,6 +51,11 @@ pub fn register_all(registry: &mut Registry) {
         "battery",
         "battery capacity, state of charge, potential and total energy",
         energy::Battery::new,
+    );
+    registry.register_explicit(
+        "mission.vt_bins",
+        "a trajectory's (speed, thrust) pairs binned into a grid and weighted by time share: the operating points of a multipoint propeller design",
+        mission::VtBins::new,
     );
     registry.register_explicit(
         "propulsion.actuator_disk",
