@@ -113,7 +113,7 @@ pub(crate) fn bin(
         ));
     }
     let span = time[n - 1] - time[0];
-    if !(span > 0.0) || time.windows(2).any(|w| w[1] < w[0]) {
+    if span.is_nan() || span <= 0.0 || time.windows(2).any(|w| w[1] < w[0]) {
         return Err("the nodes' times must increase".into());
     }
     let range = |x: &[f64]| {

@@ -189,19 +189,23 @@ mod tests {
 
     #[test]
     fn stretches_follow_the_first_mode_that_holds_and_short_ones_join_a_neighbour() {
-        // low, low, high, low (one 10-minute dip), high, high, low
-        let s = series(&[18e3, 18e3, 21e3, 19e3, 21e3, 21e3, 18e3]);
+        // nodes every 10 minutes: low 20 min, high 20 min, one 10-minute dip, high 30 min, low
+        // 20 min (the last node closes the last stretch)
+        let s = series(&[
+            18e3, 18e3, 21e3, 21e3, 19e3, 21e3, 21e3, 21e3, 18e3, 18e3, 18e3,
+        ]);
         let all = classify(&spec(0.0), &s).unwrap();
         let names: Vec<&str> = all.iter().map(|m| m.name.as_str()).collect();
         assert_eq!(names, ["low", "high", "low", "high", "low"]);
-        assert_eq!((all[1].start, all[1].end), (1200.0, 1800.0));
+        assert_eq!((all[1].start, all[1].end), (1200.0, 2400.0));
+        assert_eq!((all[2].start, all[2].end), (2400.0, 3000.0));
         // the 10-minute dip is shorter than 15 minutes: it joins the climb before it
         let kept = classify(&spec(900.0), &s).unwrap();
         let names: Vec<&str> = kept.iter().map(|m| m.name.as_str()).collect();
         assert_eq!(names, ["low", "high", "low"]);
-        assert_eq!((kept[1].start, kept[1].end), (1200.0, 3600.0));
+        assert_eq!((kept[1].start, kept[1].end), (1200.0, 4800.0));
         let total: f64 = kept.iter().map(|m| m.hours).sum();
-        assert!((total - 1.0).abs() < 1e-12);
+        assert!((total - 6000.0 / 3600.0).abs() < 1e-12);
     }
 
     #[test]
