@@ -14,7 +14,6 @@
 //! Binning is a step between sub-problems, not a smooth function: its outputs are treated as
 //! constants of the trajectory (no partials).
 
-use crate::options::require_positive;
 use schemars::JsonSchema;
 use serde::Deserialize;
 use solstice_engine::prelude::*;
@@ -68,10 +67,9 @@ impl VtBins {
         if options.speed_bins == 0 || options.thrust_bins == 0 || options.slots == 0 {
             return Err("`speed_bins`, `thrust_bins` and `slots` must be at least 1".into());
         }
-        require_positive(&[("min_weight", options.min_weight + f64::MIN_POSITIVE)])?;
-        if options.min_weight >= 1.0 {
+        if !(0.0..1.0).contains(&options.min_weight) {
             return Err(format!(
-                "`min_weight` is a share of the time below 1, found {}",
+                "`min_weight` is a share of the time in [0, 1), found {}",
                 options.min_weight
             ));
         }

@@ -94,16 +94,7 @@ impl<C, K> AutoDiff<C, K> {
             return Err("an implicit component needs at least one state".into());
         }
         let (pattern, second) = build_pattern(&io, implicit)?;
-        let mut seeds = vec![Vec::new(); pattern.colours];
-        let mut has_entry = vec![false; pattern.ncols];
-        for &c in &pattern.cols {
-            has_entry[c] = true;
-        }
-        for (c, &k) in pattern.colour.iter().enumerate() {
-            if has_entry[c] {
-                seeds[k].push(c);
-            }
-        }
+        let seeds = seeds_of(&pattern);
         let mut reads = vec![Vec::new(); pattern.colours];
         for (nz, &c) in pattern.cols.iter().enumerate() {
             reads[pattern.colour[c]].push(nz);
@@ -154,18 +145,8 @@ impl<C, K> AutoDiff<C, K> {
             .map(|(&r, &c)| (r, c))
             .collect();
         let sub = Pattern::new(p.nrows, p.ncols, positions);
-        let mut seeds = vec![Vec::new(); sub.colours];
-        let mut has_entry = vec![false; sub.ncols];
-        for &c in &sub.cols {
-            has_entry[c] = true;
-        }
-        for (c, &k) in sub.colour.iter().enumerate() {
-            if has_entry[c] {
-                seeds[k].push(c);
-            }
-        }
         self.plan = HessianPlan::new(&sub, &self.second);
-        self.hyper_seeds = seeds;
+        self.hyper_seeds = seeds_of(&sub);
     }
 
     fn check_finite(&self, values: &[f64], what: &str) -> Result<(), ComputeError> {
@@ -262,6 +243,21 @@ impl<C, K> AutoDiff<C, K> {
             values[nz] = self.dual_out[self.pattern.rows[nz]].eps;
         }
     }
+}
+
+/// The columns to seed for each colour of `p` (those with at least one entry).
+fn seeds_of(p: &Pattern) -> Vec<Vec<usize>> {
+    let mut seeds = vec![Vec::new(); p.colours];
+    let mut has_entry = vec![false; p.ncols];
+    for &c in &p.cols {
+        has_entry[c] = true;
+    }
+    for (c, &k) in p.colour.iter().enumerate() {
+        if has_entry[c] {
+            seeds[k].push(c);
+        }
+    }
+    seeds
 }
 
 /// The partials' pattern and, per position, what is known of its second derivatives (with the

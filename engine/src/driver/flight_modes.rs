@@ -31,21 +31,7 @@ struct Test {
 }
 
 fn compile(text: &str, columns: &[String]) -> Result<Test, String> {
-    let (lhs, rhs, flip) = match (text.find(">="), text.find("<=")) {
-        (Some(k), None) => (&text[..k], &text[k + 2..], false),
-        (None, Some(k)) => (&text[..k], &text[k + 2..], true),
-        _ => {
-            return Err(format!(
-                "`{text}` must compare two formulas with exactly one `>=` or `<=`"
-            ))
-        }
-    };
-    let formula = if flip {
-        format!("g = ({rhs}) - ({lhs})")
-    } else {
-        format!("g = ({lhs}) - ({rhs})")
-    };
-    let expression = Expression::parse(&formula).map_err(|e| format!("`{text}`: {e}"))?;
+    let expression = super::simulate::condition::comparison(text)?;
     let columns = expression
         .inputs()
         .iter()

@@ -215,8 +215,14 @@ impl Problem {
             DriverSpec::Simulate(s) => simulate::run(self, &s, options),
         };
         if let Some(fm) = &self.spec.flight_modes {
-            let series = report.timeseries.clone().or_else(|| self.timeseries());
-            let modes = series.map(|ts| flight_modes::classify(fm, &ts));
+            // kept in the report, so the caller writing timeseries.csv does not build it again
+            if report.timeseries.is_none() {
+                report.timeseries = self.timeseries();
+            }
+            let modes = report
+                .timeseries
+                .as_ref()
+                .map(|ts| flight_modes::classify(fm, ts));
             let value = match modes {
                 Some(Ok(stretches)) => {
                     let mut hours = indexmap::IndexMap::<String, f64>::new();

@@ -73,8 +73,9 @@ pub struct Report {
     /// a receding horizon warm-starts the next NLP from them).
     #[serde(skip)]
     pub duals: Option<NamedDuals>,
-    /// The time series, when the driver made its own (a simulation); otherwise the CLI reads
-    /// the phase's grid (not written to `report.json`: it goes to `timeseries.csv`).
+    /// The time series, when the driver made its own (a simulation) or a flight-mode analysis
+    /// read it; otherwise the CLI reads the phase's grid (not written to `report.json`: it goes
+    /// to `timeseries.csv`).
     #[serde(skip)]
     pub timeseries: Option<TimeSeries>,
 }

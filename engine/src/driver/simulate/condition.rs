@@ -5,6 +5,30 @@
 use crate::expr::Expression;
 use crate::model::{ModelCore, VarRef};
 
+/// `lhs >= rhs` (or `lhs <= rhs`) as the expression `g` that is ≥ 0 where it holds.
+pub(crate) fn comparison(text: &str) -> Result<Expression, String> {
+    let (lhs, rhs, flip) = match (text.find(">="), text.find("<=")) {
+        (Some(k), None) => (&text[..k], &text[k + 2..], false),
+        (None, Some(k)) => (&text[..k], &text[k + 2..], true),
+        _ => {
+            return Err(format!(
+                "`{text}` must compare two formulas with exactly one `>=` or `<=`"
+            ))
+        }
+    };
+    if rhs.contains(">=") || rhs.contains("<=") {
+        return Err(format!(
+            "`{text}` must compare two formulas with exactly one `>=` or `<=`"
+        ));
+    }
+    let formula = if flip {
+        format!("g = ({rhs}) - ({lhs})")
+    } else {
+        format!("g = ({lhs}) - ({rhs})")
+    };
+    Expression::parse(&formula).map_err(|e| format!("`{text}`: {e}"))
+}
+
 /// A compiled condition.
 #[derive(Clone, Debug)]
 pub struct Condition {
@@ -17,26 +41,7 @@ pub struct Condition {
 impl Condition {
     /// Parses `text` and resolves its variables in `core` (each a scalar).
     pub fn parse(text: &str, core: &ModelCore) -> Result<Self, String> {
-        let (lhs, rhs, flip) = match (text.find(">="), text.find("<=")) {
-            (Some(k), None) => (&text[..k], &text[k + 2..], false),
-            (None, Some(k)) => (&text[..k], &text[k + 2..], true),
-            _ => {
-                return Err(format!(
-                    "`{text}` must compare two formulas with exactly one `>=` or `<=`"
-                ))
-            }
-        };
-        if rhs.contains(">=") || rhs.contains("<=") {
-            return Err(format!(
-                "`{text}` must compare two formulas with exactly one `>=` or `<=`"
-            ));
-        }
-        let formula = if flip {
-            format!("g = ({rhs}) - ({lhs})")
-        } else {
-            format!("g = ({lhs}) - ({rhs})")
-        };
-        let expression = Expression::parse(&formula).map_err(|e| format!("`{text}`: {e}"))?;
+        let expression = comparison(text)?;
         let mut args = Vec::new();
         for name in expression.inputs() {
             let r = core.resolve(name).map_err(|e| format!("`{text}`: {e}"))?;

@@ -19,7 +19,7 @@
 //! equations cannot be solved ends it with `failed`, the time and the residuals. Either way the
 //! time series holds the trajectory up to that instant.
 
-mod condition;
+pub(crate) mod condition;
 mod march;
 mod plan;
 

@@ -497,20 +497,27 @@ impl FaerLdlt {
             self.bump(|s| s.singular += 1);
             return ESymSolverStatus::Singular;
         }
-        self.neg_evals = neg;
         if self.opts.verbose {
             eprintln!(
                 "[faerkkt] n={n} expected_neg={n_neg} neg={neg} tiny={tiny} flipped={flipped} check={check_neg_evals} t={:.3}ms",
                 elapsed * 1e3
             );
         }
+        if tiny > 0 && self.opts.singular_on_tiny_pivot && !(check_neg_evals && neg != n_neg) {
+            self.neg_evals = neg;
+            self.bump(|s| s.singular += 1);
+            return ESymSolverStatus::Singular;
+        }
+        self.verdict(neg, check_neg_evals, n_neg)
+    }
+
+    /// Records the factor's negative-eigenvalue count and accepts it, or reports the inertia
+    /// the caller did not ask for.
+    fn verdict(&mut self, neg: usize, check_neg_evals: bool, n_neg: usize) -> ESymSolverStatus {
+        self.neg_evals = neg;
         if check_neg_evals && neg != n_neg {
             self.bump(|s| s.wrong_inertia += 1);
             return ESymSolverStatus::WrongInertia;
-        }
-        if tiny > 0 && self.opts.singular_on_tiny_pivot {
-            self.bump(|s| s.singular += 1);
-            return ESymSolverStatus::Singular;
         }
         self.have_factor = true;
         ESymSolverStatus::Success
@@ -601,19 +608,13 @@ impl FaerLdlt {
             self.bump(|s| s.singular += 1);
             return ESymSolverStatus::Singular;
         }
-        self.neg_evals = neg;
         if self.opts.verbose {
             eprintln!(
                 "[faerkkt] lblt n={n} expected_neg={n_neg} neg={neg} check={check_neg_evals} t={:.3}ms",
                 elapsed * 1e3
             );
         }
-        if check_neg_evals && neg != n_neg {
-            self.bump(|s| s.wrong_inertia += 1);
-            return ESymSolverStatus::WrongInertia;
-        }
-        self.have_factor = true;
-        ESymSolverStatus::Success
+        self.verdict(neg, check_neg_evals, n_neg)
     }
 
     /// Symbolic analysis (ordering + structure of L) for the stored pattern.
