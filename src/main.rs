@@ -171,7 +171,7 @@ fn real_main() -> Result<ExitCode> {
                     csv.push_str(&cells.join(","));
                     csv.push('\n');
                 }
-                let ts = dir.join(if problem.phase.is_some() {
+                let ts = dir.join(if problem.phase.is_some() || columns[0] == "time" {
                     "timeseries.csv"
                 } else {
                     "table.csv"
@@ -221,36 +221,7 @@ fn real_main() -> Result<ExitCode> {
                 Ok(p) => p,
                 Err(code) => return Ok(code),
             };
-            if let Err(e) = problem.model.run() {
-                eprintln!("warning: the model run before the check failed: {e}");
-            }
-            let checks = check_partials(&mut problem.model.core, step, tolerance);
-            println!(
-                "{:<20} {:<22} {:>6} {:>13} {:>12} {:>12}  result",
-                "component", "type", "passes", "columns", "max abs", "max rel"
-            );
-            let mut ok = true;
-            for c in &checks {
-                println!(
-                    "{:<20} {:<22} {:>6} {:>13} {:>12.3e} {:>12.3e}  {}",
-                    c.component,
-                    c.kind,
-                    c.dual_passes,
-                    format!("{}/{}", c.columns_checked.0, c.columns_checked.1),
-                    c.max_abs_error,
-                    c.max_rel_error,
-                    if c.passed { "ok" } else { "FAIL" }
-                );
-                if !c.passed {
-                    ok = false;
-                    if let Some((of, wrt, a, f)) = &c.worst {
-                        println!("    worst: d{of}/d{wrt}: AD {a:.9e}, FD {f:.9e}");
-                    }
-                    for (of, wrt, f) in &c.undeclared {
-                        println!("    undeclared: d{of}/d{wrt} = {f:.3e} (FD) is outside the declared sparsity");
-                    }
-                }
-            }
+            let ok = check_problem_partials(&mut problem, step, tolerance, 0)?;
             Ok(if ok {
                 ExitCode::SUCCESS
             } else {
@@ -321,6 +292,70 @@ fn real_main() -> Result<ExitCode> {
 
 /// Draws the file's plots from the time series; a plot that cannot be drawn is reported and
 /// skipped (the run's results are already written).
+/// Prints the partials check of every component of `problem`, and of every scenario file it
+/// runs (at the quantities it starts with), indented by nesting; false when any fails.
+fn check_problem_partials(
+    problem: &mut Problem,
+    step: f64,
+    tolerance: f64,
+    depth: usize,
+) -> Result<bool> {
+    let pad = "  ".repeat(depth);
+    let mut ok = true;
+    if !problem.model.core.slots.is_empty() {
+        if let Err(e) = problem.model.run() {
+            eprintln!("warning: the model run before the check failed: {e}");
+        }
+        let checks = check_partials(&mut problem.model.core, step, tolerance);
+        println!(
+            "{pad}{:<20} {:<22} {:>6} {:>13} {:>12} {:>12}  result",
+            "component", "type", "passes", "columns", "max abs", "max rel"
+        );
+        for c in &checks {
+            println!(
+                "{pad}{:<20} {:<22} {:>6} {:>13} {:>12.3e} {:>12.3e}  {}",
+                c.component,
+                c.kind,
+                c.dual_passes,
+                format!("{}/{}", c.columns_checked.0, c.columns_checked.1),
+                c.max_abs_error,
+                c.max_rel_error,
+                if c.piecewise_constant {
+                    "piecewise constant, not differenced"
+                } else if c.passed {
+                    "ok"
+                } else {
+                    "FAIL"
+                }
+            );
+            if !c.passed {
+                ok = false;
+                if let Some((of, wrt, a, f)) = &c.worst {
+                    println!("{pad}    worst: d{of}/d{wrt}: AD {a:.9e}, FD {f:.9e}");
+                }
+                for (of, wrt, f) in &c.undeclared {
+                    println!("{pad}    undeclared: d{of}/d{wrt} = {f:.3e} (FD) is outside the declared sparsity");
+                }
+            }
+        }
+    }
+    let scenarios: Vec<_> = problem
+        .subproblems
+        .iter()
+        .filter_map(|s| s.scenario.clone())
+        .collect();
+    for scenario in scenarios {
+        println!("{pad}scenario `{}` ({}):", scenario.name, scenario.file);
+        let set = scenario.overrides_available(&problem.spec.quantities);
+        let mut nested = match load(&scenario.file, &set, false) {
+            Ok(p) => p,
+            Err(_) => return Ok(false),
+        };
+        ok &= check_problem_partials(&mut nested, step, tolerance, depth + 1)?;
+    }
+    Ok(ok)
+}
+
 fn write_plots(
     plots: &[solstice_engine::spec::PlotSpec],
     columns: &[String],

@@ -141,6 +141,7 @@ phase:
   path_constraints:
     late: { upper: 0.0 }
   objective: { integral: L }
+outputs: [L]
 driver: { type: receding_horizon, horizon: 50, keep: 10, shift: 10, attempts: 2 }
 optimizer: { type: ipm, tolerance: 1.0e-10, max_iterations: 200 }
 "#;
@@ -162,5 +163,22 @@ optimizer: { type: ipm, tolerance: 1.0e-10, max_iterations: 200 }
         x[0] == 1.0 && x.last().unwrap().is_nan(),
         "{:?}",
         &x[x.len() - 3..]
+    );
+    // the time series has the flown part's outputs evaluated, and nothing past it
+    let ts = r
+        .timeseries
+        .as_ref()
+        .expect("the report keeps the masked time series");
+    let col = |name: &str| ts.columns.iter().position(|c| c == name).unwrap();
+    let (t, l, xc) = (col("time"), col("L"), col("x"));
+    let flown: Vec<_> = ts.rows.iter().filter(|row| row[t] <= until).collect();
+    assert!(flown.len() > 10);
+    assert!(flown.iter().all(|row| row[l].is_finite() && row[l] > 0.0));
+    let rest: Vec<_> = ts.rows.iter().filter(|row| row[t] > until + 1e-9).collect();
+    assert!(
+        !rest.is_empty()
+            && rest
+                .iter()
+                .all(|row| row[t].is_finite() && row[xc].is_nan() && row[l].is_nan())
     );
 }

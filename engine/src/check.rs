@@ -37,6 +37,9 @@ pub struct PartialsCheck {
     pub dual_passes: usize,
     /// Within tolerance and no undeclared entries.
     pub passed: bool,
+    /// The component is piecewise constant (no partials by declaration), so it was not
+    /// differenced.
+    pub piecewise_constant: bool,
 }
 
 /// The largest magnitude among the elements of the variable holding flat element `k`.
@@ -110,8 +113,15 @@ pub fn check_partials(core: &mut ModelCore, h: f64, tol: f64) -> Vec<PartialsChe
             columns_checked: (0, 0),
             dual_passes: d.dual_passes(),
             passed: true,
+            piecewise_constant: false,
         };
         let io = d.io().clone();
+        if io.is_piecewise_constant() {
+            check.piecewise_constant = true;
+            check.columns_checked = (0, ncols);
+            out.push(check);
+            continue;
+        }
         let mut columns = sampled_columns(io.inputs(), 0);
         if implicit {
             columns.extend(sampled_columns(io.outputs(), n_in));

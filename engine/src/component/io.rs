@@ -222,6 +222,7 @@ pub struct Io {
     output_len: usize,
     errors: Vec<String>,
     nodes: usize,
+    piecewise_constant: bool,
 }
 
 impl Io {
@@ -330,6 +331,19 @@ impl Io {
             sparsity,
             Linearity::Linear,
         );
+    }
+
+    /// Declares the component piecewise constant in its inputs (a binning, a table lookup by
+    /// cell): its outputs are constants to an optimizer, with no partials, and a finite
+    /// difference across a cell edge is a jump, not a derivative, so the partials check skips
+    /// it and says so.
+    pub fn declare_piecewise_constant(&mut self) {
+        self.piecewise_constant = true;
+    }
+
+    /// Whether [`Io::declare_piecewise_constant`] was called.
+    pub fn is_piecewise_constant(&self) -> bool {
+        self.piecewise_constant
     }
 
     /// As [`Io::declare_partials`], where `∂of/∂wrt` is constant (no second derivatives

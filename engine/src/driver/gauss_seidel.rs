@@ -32,6 +32,8 @@ pub struct Subproblem {
     pub optimizer: OptimizerSpec,
     /// The driver that solves it.
     pub driver: DriverSpec,
+    /// For a scenario, the file it runs (then `targets` is empty and `driver` unused).
+    pub scenario: Option<super::scenario::Scenario>,
 }
 
 /// Resolves the file's `subproblems` against the model.
@@ -42,8 +44,39 @@ pub fn resolve_subproblems(
 ) -> Result<Vec<Subproblem>, SetupError> {
     let mut owner: indexmap::IndexMap<&str, &str> = indexmap::IndexMap::new();
     let mut out = Vec::new();
+    let mut known = spec.quantities.clone();
+    let scenarios = spec
+        .subproblems
+        .iter()
+        .filter(|s| s.problem.is_some())
+        .count();
+    if scenarios > 0 && scenarios < spec.subproblems.len() {
+        let k = spec
+            .subproblems
+            .iter()
+            .position(|s| s.problem.is_none())
+            .unwrap_or(0);
+        return Err(SetupError::Invalid {
+            location: map.locate(&format!("subproblems[{k}]")),
+            component: None,
+            message: "either every sub-problem is a scenario (`problem: FILE`) or none is; \
+                      a scenario file can hold design-variable sub-problems of its own"
+                .into(),
+        });
+    }
     for (i, sub) in spec.subproblems.iter().enumerate() {
         let here = format!("subproblems[{i}]");
+        if sub.problem.is_some() {
+            let scenario = super::scenario::Scenario::resolve(sub, i, map, &mut known)?;
+            out.push(Subproblem {
+                name: sub.name.clone(),
+                targets: Targets::default(),
+                optimizer: spec.optimizer.clone(),
+                driver: DriverSpec::Analysis,
+                scenario: Some(scenario),
+            });
+            continue;
+        }
         if sub.design_variables.is_empty() {
             return Err(SetupError::Invalid {
                 location: map.locate(&format!("{here}.design_variables")),
@@ -125,6 +158,7 @@ pub fn resolve_subproblems(
                 .clone()
                 .unwrap_or_else(|| spec.optimizer.clone()),
             driver,
+            scenario: None,
         });
     }
     Ok(out)
@@ -153,6 +187,9 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
         mdf::base_report(problem, optimizer_name, "failed", message)
     };
     let subs = problem.subproblems.clone();
+    if subs.first().is_some_and(|s| s.scenario.is_some()) {
+        return super::nested::run(problem, gs, options);
+    }
     if subs.is_empty() {
         return fail(
             problem,

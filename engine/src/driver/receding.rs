@@ -337,25 +337,53 @@ fn finish(
     failure: Option<(usize, String)>,
     grid: (f64, f64, usize),
 ) -> Report {
-    for ((name, _, _), values) in names.iter().zip(stitched) {
-        if let Ok(r) = problem.model.core.resolve(name) {
-            let g = problem.model.core.global_range(&r);
-            for (dst, &v) in problem.model.core.values[g].iter_mut().zip(values) {
-                // after a failed horizon the steps never solved stay NaN in the report and the
-                // time series, so the file's guesses cannot pass for a flown trajectory
-                if v.is_finite() || failure.is_some() {
-                    *dst = v;
-                }
-            }
-        }
-    }
-    let evaluation = problem.model.run();
     // the time the stitched trajectory reaches: its first state's last solved node, which is
     // a step boundary (the failed horizon's start)
     let flown_until = stitched.first().and_then(|v| {
         let k = v.iter().rposition(|x| x.is_finite())?;
         Some(grid.0 + (k / grid.2) as f64 * grid.1)
     });
+    // after a failure the model is evaluated on the flown part with its last values held over
+    // the rest (NaN would stop the evaluation at the first component and leave every output
+    // unset); the unsolved steps are then NaN again, in the report and the time series, so the
+    // file's guesses cannot pass for a flown trajectory
+    let write = |problem: &mut Problem, hold: bool| {
+        for ((name, _, _), values) in names.iter().zip(stitched) {
+            if let Ok(r) = problem.model.core.resolve(name) {
+                let g = problem.model.core.global_range(&r);
+                let mut last = f64::NAN;
+                for (dst, &v) in problem.model.core.values[g].iter_mut().zip(values) {
+                    if v.is_finite() {
+                        last = v;
+                        *dst = v;
+                    } else if failure.is_some() {
+                        *dst = if hold && last.is_finite() { last } else { v };
+                    }
+                }
+            }
+        }
+    };
+    write(problem, true);
+    let evaluation = problem.model.run();
+    let timeseries = match (&failure, flown_until) {
+        (Some(_), Some(until)) => problem.timeseries().map(|mut ts| {
+            let time = ts.columns.iter().position(|c| c == "time");
+            for row in &mut ts.rows {
+                if time.is_some_and(|k| row[k] > until + 1e-9 * until.abs().max(1.0)) {
+                    for (j, v) in row.iter_mut().enumerate() {
+                        if Some(j) != time {
+                            *v = f64::NAN;
+                        }
+                    }
+                }
+            }
+            ts
+        }),
+        _ => None,
+    };
+    if failure.is_some() {
+        write(problem, false);
+    }
     let (status, message) = match (&failure, &evaluation) {
         (Some((index, m)), _) => (
             "failed".to_string(),
@@ -391,6 +419,7 @@ fn finish(
         "failed_horizon": failure.as_ref().map(|f| f.0),
         "flown_until_s": flown_until,
     });
+    report.timeseries = timeseries;
     report
 }
 

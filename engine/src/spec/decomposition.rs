@@ -7,15 +7,18 @@ use indexmap::IndexMap;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// One sub-problem: a subset of the design variables with its own objective, constraints and
-/// optimizer (each defaulting to the problem's), solved with the others held at their latest
-/// values.
+/// One sub-problem. Either a subset of the design variables with its own objective, constraints
+/// and optimizer (each defaulting to the problem's), solved with the others held at their latest
+/// values; or a scenario: another problem file, run by its own driver with values from the
+/// file's `quantities` written into it (`set`) and values read back from its report
+/// (`results`, then `derived`).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SubproblemSpec {
     /// Name (in tables and reports).
     pub name: String,
-    /// The problem's design variables this sub-problem owns, by name.
+    /// The problem's design variables this sub-problem owns, by name (none for a scenario).
+    #[serde(default)]
     pub design_variables: Vec<String>,
     /// Its objective; the problem's when absent.
     #[serde(default)]
@@ -29,6 +32,22 @@ pub struct SubproblemSpec {
     /// The driver that solves it (`mdf` or `monolithic`); `mdf` when absent.
     #[serde(default)]
     pub driver: Option<Box<DriverSpec>>,
+    /// A scenario: the problem file this sub-problem runs (relative to this file), with whatever
+    /// driver that file names.
+    #[serde(default)]
+    pub problem: Option<String>,
+    /// For a scenario: dotted paths in its file (as `--set` takes them) and what to write there,
+    /// a literal or an expression over the quantities (a bare quantity name passes lists too).
+    #[serde(default)]
+    pub set: IndexMap<String, serde_json::Value>,
+    /// For a scenario: quantities read from its report by path (`metrics.flown_until_s`,
+    /// `design_variables.x`, `timeseries.E_batt`), optionally reduced (`max(timeseries.E_batt)`;
+    /// also `min`, `first`, `last`, `sum`, `mean`, `len`), after `finite` if wanted.
+    #[serde(default)]
+    pub results: IndexMap<String, String>,
+    /// Quantities computed after the results, in order, each an expression over the quantities.
+    #[serde(default)]
+    pub derived: IndexMap<String, String>,
 }
 
 /// The hierarchy of analytical target cascading, for the `atc` driver.

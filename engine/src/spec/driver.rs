@@ -197,6 +197,10 @@ pub struct GaussSeidelDriverSpec {
     /// Model quantities recorded after every sweep.
     #[serde(default)]
     pub metrics: Vec<String>,
+    /// For scenarios: the one whose time series the run reports (and writes to
+    /// `timeseries.csv`); the last scenario with a time series when absent.
+    #[serde(default)]
+    pub timeseries_from: Option<String>,
 }
 
 impl Default for GaussSeidelDriverSpec {
@@ -207,6 +211,7 @@ impl Default for GaussSeidelDriverSpec {
             relaxation: default_relaxation(),
             coupling: Vec::new(),
             metrics: Vec::new(),
+            timeseries_from: None,
         }
     }
 }

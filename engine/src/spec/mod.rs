@@ -88,6 +88,10 @@ pub struct ProblemSpec {
     /// `metrics.flight_modes`).
     #[serde(default)]
     pub flight_modes: Option<FlightModesSpec>,
+    /// Named values the scenarios of a `gauss_seidel` file exchange, with their starting values
+    /// (numbers or lists); a scenario's `results` and `derived` add to them.
+    #[serde(default)]
+    pub quantities: IndexMap<String, serde_json::Value>,
     /// Facts about the problem for tests and reports (published optimum, source).
     #[serde(default)]
     pub metadata: Metadata,

@@ -1,0 +1,217 @@
+//! The `gauss_seidel` driver over scenarios: a fixed point between whole problem files.
+//!
+//! Each sweep runs the file's scenarios in order (see [`super::scenario`]); each reads the
+//! quantities the ones before it left and adds its own. Sweeps repeat until one changes every
+//! quantity named in `driver.coupling` (every numeric quantity when that is empty) by less than
+//! `tolerance`, relative to `max(1, |value|)`, with every scenario converged, or until
+//! `max_iterations`. A scenario that cannot run (its file does not load, a result is missing)
+//! stops the driver as `failed`, with the sweeps so far in the report: later scenarios would
+//! otherwise run on stale values. A scenario that runs but does not converge is recorded with its
+//! status, and the driver cannot report `converged` after it: `failed` when a scenario failed in
+//! the last sweep, `max_iterations` when one stopped at its own limit.
+//!
+//! `metrics` holds every quantity after the last sweep (lists too), `metrics.iterations` the
+//! numeric ones and each scenario's status and time per sweep, and `metrics.scenarios` each
+//! scenario's own metrics from the last sweep. The time series is `timeseries_from`'s.
+
+use super::report::{Report, TimeSeries};
+use super::scenario::Quantities;
+use super::{mdf, Problem, RunOptions};
+use crate::spec::GaussSeidelDriverSpec;
+use serde_json::{json, Value};
+
+/// The largest relative change of the `watched` quantities (all numeric ones when empty).
+fn change(before: &Quantities, after: &Quantities, watched: &[String]) -> f64 {
+    let numbers = |v: Option<&Value>| -> Vec<f64> {
+        match v {
+            Some(Value::Number(n)) => vec![n.as_f64().unwrap_or(f64::NAN)],
+            Some(Value::Array(a)) => a.iter().map(|x| x.as_f64().unwrap_or(f64::NAN)).collect(),
+            _ => vec![f64::NAN],
+        }
+    };
+    let names: Vec<&String> = if watched.is_empty() {
+        after
+            .iter()
+            .filter(|(_, v)| v.is_number() || v.is_array())
+            .map(|(k, _)| k)
+            .collect()
+    } else {
+        watched.iter().collect()
+    };
+    let mut worst: f64 = 0.0;
+    for name in names {
+        let (b, a) = (numbers(before.get(name)), numbers(after.get(name)));
+        if a.len() != b.len() {
+            return f64::INFINITY;
+        }
+        for (x, y) in b.iter().zip(&a) {
+            let d = (y - x).abs() / x.abs().max(1.0);
+            // a quantity without a value before (the first sweep) has changed without bound
+            worst = if d.is_nan() {
+                f64::INFINITY
+            } else {
+                worst.max(d)
+            };
+        }
+    }
+    worst
+}
+
+/// The quantities that are numbers, for the per-sweep record and the metrics.
+fn scalars(q: &Quantities) -> serde_json::Map<String, Value> {
+    q.iter()
+        .filter(|(_, v)| v.is_number() || v.is_null())
+        .map(|(k, v)| (k.clone(), v.clone()))
+        .collect()
+}
+
+/// Runs the sweeps over the scenarios.
+pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptions) -> Report {
+    let subs = problem.subproblems.clone();
+    let registry = problem.registry.clone();
+    let mut q = problem.spec.quantities.clone();
+    let mut history = Vec::new();
+    let mut status = "max_iterations";
+    let mut message = format!("{} sweeps without a fixed point", gs.max_iterations);
+    let mut model_evaluations = 0;
+    let mut sweeps = 0;
+    let mut timeseries: Option<TimeSeries> = None;
+    let mut scenario_metrics = serde_json::Map::new();
+    if let Some(name) = &gs.timeseries_from {
+        if !subs.iter().any(|s| &s.name == name) {
+            let names: Vec<&str> = subs.iter().map(|s| s.name.as_str()).collect();
+            let r = mdf::base_report(
+                problem,
+                "none",
+                "failed",
+                format!(
+                    "driver.timeseries_from: no scenario `{name}`{}",
+                    crate::error::did_you_mean(&crate::error::suggest(name, names))
+                ),
+            );
+            return r;
+        }
+    }
+    'sweeps: for iteration in 1..=gs.max_iterations {
+        sweeps = iteration;
+        let before = q.clone();
+        let mut records = Vec::new();
+        let mut all_converged = true;
+        let mut any_failed = false;
+        for sub in &subs {
+            let Some(scenario) = &sub.scenario else {
+                continue;
+            };
+            if options.verbose {
+                println!(
+                    "gauss_seidel sweep {iteration}/{}  scenario `{}` ({})",
+                    gs.max_iterations, scenario.name, scenario.file
+                );
+            }
+            let start = std::time::Instant::now();
+            match scenario.run(&mut q, &registry, options) {
+                Ok(report) => {
+                    all_converged &= report.status == "converged";
+                    any_failed |= report.status == "failed";
+                    model_evaluations += report.counts.model_evaluations;
+                    let seconds = start.elapsed().as_secs_f64();
+                    if options.verbose {
+                        println!(
+                            "gauss_seidel sweep {iteration}/{}  scenario `{}`: {} in {seconds:.1} s ({})",
+                            gs.max_iterations, scenario.name, report.status, report.message
+                        );
+                    }
+                    records.push(json!({
+                        "name": scenario.name,
+                        "status": report.status,
+                        "message": report.message,
+                        "iterations": report.iterations,
+                        "objective": report.objective.as_ref().map(|o| o.value),
+                        "wall_time_s": seconds,
+                    }));
+                    let wanted = gs.timeseries_from.as_ref().is_none_or(|n| n == &sub.name);
+                    if wanted && report.timeseries.is_some() {
+                        timeseries = report.timeseries.clone();
+                    }
+                    scenario_metrics.insert(scenario.name.clone(), report.metrics);
+                }
+                Err(e) => {
+                    records
+                        .push(json!({ "name": scenario.name, "status": "failed", "message": e }));
+                    history.push(json!({
+                        "iteration": iteration,
+                        "subproblems": records,
+                        "quantities": scalars(&q),
+                    }));
+                    status = "failed";
+                    message = format!("sweep {iteration}, scenario `{}`: {e}", scenario.name);
+                    break 'sweeps;
+                }
+            }
+        }
+        let change = change(&before, &q, &gs.coupling);
+        history.push(json!({
+            "iteration": iteration,
+            "change": if change.is_finite() { json!(change) } else { Value::Null },
+            "subproblems": records,
+            "quantities": scalars(&q),
+        }));
+        if options.verbose {
+            println!(
+                "gauss_seidel sweep {iteration}/{}  change {change:.3e}",
+                gs.max_iterations
+            );
+        }
+        if all_converged && change < gs.tolerance {
+            status = "converged";
+            message = format!(
+                "a sweep changed the quantities by {change:.2e} (< {:.1e}) after {iteration} sweeps",
+                gs.tolerance
+            );
+            break;
+        }
+        if any_failed && iteration == gs.max_iterations {
+            status = "failed";
+            message = "a scenario failed in the last sweep".into();
+        } else if !all_converged && iteration == gs.max_iterations {
+            message = format!(
+                "{} sweeps without a fixed point, and a scenario stopped at its own limit in the last",
+                gs.max_iterations
+            );
+        }
+    }
+    let mut report = mdf::base_report(problem, "none", status, message);
+    report.iterations = sweeps;
+    report.counts.model_evaluations = model_evaluations;
+    // every quantity, lists too, so that a file including this one can read them back
+    let mut metrics: serde_json::Map<String, Value> =
+        q.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+    metrics.insert("iterations".into(), Value::Array(history));
+    metrics.insert(
+        "subproblems".into(),
+        json!(subs.iter().map(|s| s.name.clone()).collect::<Vec<_>>()),
+    );
+    metrics.insert("scenarios".into(), Value::Object(scenario_metrics));
+    report.metrics = Value::Object(metrics);
+    report.timeseries = timeseries;
+    report
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn change_watches_named_quantities_and_counts_a_first_value_as_unbounded() {
+        let mut a = Quantities::new();
+        a.insert("m".into(), json!(100.0));
+        a.insert("v".into(), json!([0.1, 0.2]));
+        let mut b = a.clone();
+        b.insert("m".into(), json!(101.0));
+        assert_eq!(change(&a, &b, &["m".into()]), 0.01);
+        assert_eq!(change(&a, &b, &["v".into()]), 0.0);
+        assert_eq!(change(&a, &b, &[]), 0.01);
+        b.insert("new".into(), json!(1.0));
+        assert_eq!(change(&a, &b, &[]), f64::INFINITY);
+    }
+}

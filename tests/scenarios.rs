@@ -1,0 +1,132 @@
+//! Scenarios: the `gauss_seidel` driver over whole problem files, and what it says about bad
+//! scenario input.
+
+mod common;
+
+use solstice_engine::driver::{Problem, RunOptions};
+
+/// A directory of its own for one test's files.
+fn scratch(test: &str) -> std::path::PathBuf {
+    let dir =
+        std::env::temp_dir().join(format!("solstice-scenarios-{}-{test}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+/// Writes `files` into a scratch directory and loads the first.
+fn load_files(test: &str, files: &[(&str, &str)]) -> Result<Problem, String> {
+    let dir = scratch(test);
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).expect("write");
+    }
+    let main = dir.join(files[0].0);
+    Problem::load(
+        &main.to_string_lossy(),
+        &[],
+        &solstice_components::registry(),
+    )
+    .map_err(|e| e.to_string())
+}
+
+#[test]
+fn sellar_between_two_files_reaches_the_coupled_block_s_fixed_point() {
+    let block = common::run("sellar/mda.yaml", &[]);
+    let files = common::run("sellar/scenarios/gauss_seidel.yaml", &[]);
+    assert_eq!(files.status, "converged", "{}", files.message);
+    for y in ["y1", "y2"] {
+        let a = block.outputs[y][0];
+        let b = files.metrics[y].as_f64().unwrap();
+        assert!((a - b).abs() < 1e-8 * a.abs(), "{y}: block {a}, files {b}");
+    }
+    let obj = block.outputs["obj"][0];
+    let derived = files.metrics["obj"].as_f64().unwrap();
+    assert!((obj - derived).abs() < 1e-8 * obj, "obj {obj} vs {derived}");
+    // Gauss–Seidel between the files is the block's own iteration, one level up: it contracts
+    // (Sellar's coupling derivative is small), a sweep at a time, and records every sweep
+    let sweeps = files.metrics["iterations"].as_array().unwrap();
+    assert_eq!(sweeps.len(), files.iterations);
+    assert!(
+        files.iterations > 3 && files.iterations < 30,
+        "{}",
+        files.iterations
+    );
+    let first = sweeps[1]["change"].as_f64().unwrap();
+    let last = sweeps.last().unwrap()["change"].as_f64().unwrap();
+    assert!(last < 1e-10 && first > 1e-6, "{first} → {last}");
+    assert_eq!(sweeps[0]["subproblems"][1]["status"], "converged");
+}
+
+#[test]
+fn a_set_can_shorten_a_scenario_through_the_including_file() {
+    // `--set quantities.x=2` reaches the nested file through the scenario's `set`
+    let mut p = common::load("sellar/scenarios/gauss_seidel.yaml", &["quantities.x=2.0"]).unwrap();
+    let r = p.run(&RunOptions::default());
+    let y1 = r.metrics["y1"].as_f64().unwrap();
+    let mut direct = common::load("sellar/mda.yaml", &["inputs.x=2.0"]).unwrap();
+    let d = direct.run(&RunOptions::default());
+    assert!((d.outputs["y1"][0] - y1).abs() < 1e-8 * y1);
+}
+
+const D1: &str =
+    "name: d1\ncomponents:\n  - { name: d1, type: sellar.discipline1, promotes: [\"*\"] }\n\
+                  inputs: { z: [5.0, 2.0], x: 1.0, y2: 1.0 }\n";
+
+#[test]
+fn an_unknown_quantity_in_a_set_names_its_place_and_suggests() {
+    let top = "name: top\nquantities: { coupled_y2: 1.0 }\ndriver: { type: gauss_seidel }\n\
+               subproblems:\n  - name: one\n    problem: d1.yaml\n    set: { inputs.y2: \"2*coupled_y3\" }\n";
+    let e = load_files("unknown_quantity", &[("top.yaml", top), ("d1.yaml", D1)]).unwrap_err();
+    assert!(e.contains("top.yaml:7"), "{e}");
+    assert!(
+        e.contains("`coupled_y3`") && e.contains("did you mean `coupled_y2`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_result_from_nowhere_and_a_bad_reduction_are_load_errors() {
+    let top = "name: top\ndriver: { type: gauss_seidel }\nsubproblems:\n  - name: one\n    \
+               problem: d1.yaml\n    results: { y1: \"output.y1\" }\n";
+    let e = load_files("bad_root", &[("top.yaml", top), ("d1.yaml", D1)]).unwrap_err();
+    assert!(e.contains("did you mean `outputs`"), "{e}");
+    let top = "name: top\ndriver: { type: gauss_seidel }\nsubproblems:\n  - name: one\n    \
+               problem: d1.yaml\n    results: { y1: \"maximum(outputs.y1)\" }\n";
+    let e = load_files("bad_reduction", &[("top.yaml", top), ("d1.yaml", D1)]).unwrap_err();
+    assert!(e.contains("`maximum` is not a reduction"), "{e}");
+}
+
+#[test]
+fn a_missing_file_a_typo_inside_it_and_a_file_that_includes_itself() {
+    let top = "name: top\ndriver: { type: gauss_seidel }\nsubproblems:\n  - name: one\n    \
+               problem: d0.yaml\n";
+    let e = load_files("missing", &[("top.yaml", top), ("d1.yaml", D1)]).unwrap_err();
+    assert!(e.contains("scenario `one`") && e.contains("d0.yaml"), "{e}");
+    let typo = D1.replace("inputs:", "input:");
+    let top = "name: top\ndriver: { type: gauss_seidel }\nsubproblems:\n  - name: one\n    \
+               problem: d1.yaml\n";
+    let e = load_files("typo", &[("top.yaml", top), ("d1.yaml", &typo)]).unwrap_err();
+    assert!(e.contains("d1.yaml:4") && e.contains("inputs"), "{e}");
+    let selfish = "name: top\ndriver: { type: gauss_seidel }\nsubproblems:\n  - name: again\n    \
+                   problem: top.yaml\n";
+    let e = load_files("selfish", &[("top.yaml", selfish)]).unwrap_err();
+    assert!(e.contains("include itself"), "{e}");
+}
+
+#[test]
+fn scenarios_and_design_variable_sub_problems_do_not_mix() {
+    let top = "name: top\ndriver: { type: gauss_seidel }\nsubproblems:\n  - name: one\n    \
+               problem: d1.yaml\n  - name: two\n    design_variables: [x]\n";
+    let e = load_files("mixed", &[("top.yaml", top), ("d1.yaml", D1)]).unwrap_err();
+    assert!(e.contains("every sub-problem is a scenario"), "{e}");
+}
+
+#[test]
+fn a_scenario_that_cannot_be_read_back_fails_with_the_sweeps_so_far() {
+    let top = "name: top\ndriver: { type: gauss_seidel }\nsubproblems:\n  - name: one\n    \
+               problem: d1.yaml\n    results: { y1: \"metrics.nothing\" }\n";
+    let mut p = load_files("unreadable", &[("top.yaml", top), ("d1.yaml", D1)]).unwrap();
+    let r = p.run(&RunOptions::default());
+    assert_eq!(r.status, "failed");
+    assert!(r.message.contains("metrics.nothing"), "{}", r.message);
+    assert_eq!(r.metrics["iterations"].as_array().unwrap().len(), 1);
+}
