@@ -51,6 +51,12 @@ fn every_problem_loads_and_runs() {
         let quick: Vec<&str> = quick.iter().map(String::as_str).collect();
         let mut p = common::load(&rel, &quick).unwrap_or_else(|e| panic!("{rel}: {e}"));
         let r = p.run(&Default::default());
-        assert_eq!(r.status, "converged", "{rel}: {}", r.message);
+        // a quick check that cuts a fixed-point scheme's sweeps may stop at its limit, having
+        // run everything once; it must never fail
+        let limited = quick
+            .iter()
+            .any(|q| q.starts_with("driver.max_iterations="));
+        let accepted = r.status == "converged" || (limited && r.status == "max_iterations");
+        assert!(accepted, "{rel}: {} ({})", r.status, r.message);
     }
 }

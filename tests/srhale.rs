@@ -343,3 +343,155 @@ mod path {
         assert_eq!(r.design_variables["h"].len(), 301);
     }
 }
+
+/// The paper's battery sizing (sub-problem 1) and the combined scheme around it.
+mod combined {
+    use super::common;
+
+    /// Sized on the uncapped orbit, the battery then just fills when flown with its real
+    /// capacity: the orbit's peak state of charge is 1 (to the 15 s step), and it reaches it
+    /// only at the end of the day's charging.
+    #[test]
+    fn the_sized_battery_just_fills_on_the_steady_orbit() {
+        let sizing = common::run("srhale/battery_sizing.yaml", &[]);
+        assert_eq!(sizing.status, "converged", "{}", sizing.message);
+        let m = sizing.metrics["battery_mass"].as_f64().unwrap();
+        let total = 213.0 + 40.0 + m;
+        // near the paper's first iteration, 127 kg (our clear-sky flux, polars and masses)
+        assert!((110.0..150.0).contains(&m), "battery {m} kg");
+        let capacity = m * 300.0 * 3600.0;
+        let mass = format!("inputs.mass={total}");
+        let battery = format!("inputs.battery_mass={m}");
+        let charge = format!("phase.states.E_batt.initial={}", 0.2 * capacity);
+        let orbit = common::run(
+            "srhale/baseline_day.yaml",
+            &[
+                "phase.duration=35400",
+                "phase.transcription.segments=2360",
+                &mass,
+                &battery,
+                &charge,
+            ],
+        );
+        assert_eq!(orbit.status, "converged", "{}", orbit.message);
+        let ts = orbit.timeseries.as_ref().unwrap();
+        let soc = ts.columns.iter().position(|c| c == "soc").unwrap();
+        let peak = ts.rows.iter().map(|r| r[soc]).fold(0.0, f64::max);
+        assert!(
+            (0.999..1.001).contains(&peak),
+            "peak state of charge {peak}"
+        );
+        // a battery 2 % smaller would fill early and climb; 2 % larger would never fill
+        let smaller = format!("inputs.battery_mass={}", 0.98 * m);
+        let early = common::run(
+            "srhale/baseline_day.yaml",
+            &[
+                "phase.duration=35400",
+                "phase.transcription.segments=2360",
+                &mass,
+                &smaller,
+                &charge,
+            ],
+        );
+        let modes = early.metrics.to_string();
+        assert!(modes.contains("climb"), "{modes}");
+    }
+
+    /// The combined scheme, shortened to two sweeps of a 25-minute day: every scenario runs,
+    /// and the quantities flow between them. The first propulsion design (for the steady orbit)
+    /// is lighter than the starting estimate, so the second sweep's battery is resized for it;
+    /// the path and the baseline fly the designed propeller at the resized mass.
+    #[test]
+    fn the_shortened_combined_run_passes_the_design_between_the_scenarios() {
+        let r = common::run(
+            "srhale/combined_gauss_seidel.yaml",
+            &[
+                "quantities.day_s=1500",
+                "quantities.segments=100",
+                "quantities.propulsion_iterations=150",
+                "driver.max_iterations=2",
+            ],
+        );
+        assert_ne!(r.status, "failed", "{}", r.message);
+        let sweeps = r.metrics["iterations"].as_array().unwrap();
+        assert_eq!(sweeps.len(), 2);
+        for s in sweeps {
+            let names: Vec<&str> = s["subproblems"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x["name"].as_str().unwrap())
+                .collect();
+            assert_eq!(names, ["battery", "propulsion", "path", "baseline"]);
+        }
+        let q = |k: usize, name: &str| sweeps[k]["quantities"][name].as_f64().unwrap();
+        // the orbit's propeller and motor weigh less than the 40 kg the sizing started from...
+        let propulsion = q(0, "propulsion_mass");
+        assert!(propulsion > 1.0 && propulsion < 40.0, "{propulsion} kg");
+        // ...so the second sizing, at the lighter mass, stores more and takes a larger battery
+        assert!(q(1, "battery_mass") > q(0, "battery_mass") + 1.0);
+        let total = q(1, "total_mass");
+        assert!((total - (213.0 + q(1, "battery_mass") + q(1, "propulsion_mass"))).abs() < 1e-9);
+        // the path flew the designed propeller: its time series came back for the next design
+        assert!(q(0, "design_nodes") > 100.0);
+        let m = &r.metrics;
+        let path = m["end_of_day_energy_kwh"].as_f64().unwrap();
+        let base = m["baseline_end_of_day_energy_kwh"].as_f64().unwrap();
+        let gain = m["energy_gain_percent"].as_f64().unwrap();
+        assert!((gain - 100.0 * (path - base) / base.abs()).abs() < 1e-9);
+        // 25 minutes after sunrise the optimized path already holds more than the orbit
+        assert!(path > base, "path {path} kWh, orbit {base} kWh");
+        assert_eq!(m["flown_until_s"].as_f64().unwrap(), 26160.0 + 1500.0);
+        let ts = r.timeseries.as_ref().unwrap();
+        assert!(ts.columns.iter().any(|c| c == "E_batt") && ts.rows.len() > 100);
+        assert_eq!(m["CT_table"].as_array().unwrap().len(), 29);
+    }
+}
+
+/// The paper's propulsion design (sub-problem 2), standalone: the first iteration's design, for
+/// the steady orbit.
+mod propulsion {
+    use super::common;
+
+    #[test]
+    fn the_orbit_design_meets_its_constraints_and_beats_table_4_there() {
+        let r = common::run("srhale/propulsion_design.yaml", &[]);
+        assert_eq!(r.status, "converged", "{}", r.message);
+        for (name, c) in &r.constraints {
+            assert!(c.satisfied, "{name}: {:?}", c.value);
+        }
+        // the orbit is one bin: all of the day, at its speed and thrust
+        assert_eq!(r.outputs["bins.bins_kept"][0], 1.0);
+        assert!((r.outputs["bins.bin_weights"][0] - 1.0).abs() < 1e-12);
+        // Table 4 at the same point (one propeller's 90.6/4 N at 33.4 m/s, Kv 2, I0 1) draws more
+        let table4 = common::run(
+            "srhale/propeller_point.yaml",
+            &[
+                "inputs.V=33.4",
+                "constraints.thrust.equals=22.65",
+                "inputs.Kv=2.0",
+                "inputs.I0=1.0",
+            ],
+        );
+        assert_eq!(table4.status, "converged", "{}", table4.message);
+        let (designed, original) = (
+            r.outputs["P_propulsion"][0],
+            table4.outputs["P_propulsion"][0],
+        );
+        assert!(
+            designed < 0.95 * original,
+            "designed {designed} W, Table 4 {original} W"
+        );
+        // the CT(J) table the trajectory reads agrees with the BEM at the design point (linear
+        // interpolation on the 0.05 grid; the table is at 80 rad/s, the point near it)
+        let (j, ct) = (r.outputs["J"][0], r.outputs["CT"][0]);
+        let table = &r.outputs["CT_table"];
+        let k = ((j - 0.2) / 0.05).floor() as usize;
+        let f = (j - (0.2 + 0.05 * k as f64)) / 0.05;
+        let interpolated = table[k] * (1.0 - f) + table[k + 1] * f;
+        assert!(
+            (interpolated - ct).abs() < 0.02 * ct.abs(),
+            "CT table {interpolated} vs BEM {ct} at J = {j}"
+        );
+    }
+}

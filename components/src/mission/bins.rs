@@ -8,8 +8,15 @@
 //! collocation nodes count by the time they stand for. A bin's operating point is the
 //! weight-averaged speed and thrust of its samples, which represents them better than the cell's
 //! centre. The kept bins fill the first `slots` outputs, heaviest first; their weights are
-//! renormalized to sum to one, and unused slots repeat the heaviest point at zero weight (a
-//! valid operating point for the design's disciplines, counted for nothing).
+//! renormalized to sum to one. Unused slots hold the heaviest point's speed at zero thrust and
+//! zero weight: an operating point the design's disciplines can meet (the propeller near its
+//! zero-thrust advance ratio), counted for nothing. Zero thrust, not a copy of the heaviest
+//! point, because copies would repeat its active constraints (thrust, stress, motor rating)
+//! once per slot, and an optimizer's active set would then be degenerate.
+//!
+//! Nodes at the end whose speed and thrust are both NaN are the unflown rest of a trajectory
+//! that stopped early (a failed receding horizon), and are left out; a NaN among the flown
+//! nodes is an error.
 //!
 //! Binning is a step between sub-problems, not a smooth function: its outputs are treated as
 //! constants of the trajectory (no partials).
@@ -28,7 +35,8 @@ pub struct VtBinsOptions {
     pub thrust_bins: usize,
     /// Bins holding less than this share of the time are dropped.
     pub min_weight: f64,
-    /// Operating points written out (the kept bins, heaviest first, then zero-weight padding).
+    /// Operating points written out (the kept bins, heaviest first, then zero-weight,
+    /// zero-thrust padding).
     pub slots: usize,
 }
 
@@ -104,12 +112,24 @@ pub(crate) fn bin(
             thrust.len()
         ));
     }
-    if let Some(k) = (0..n).find(|&k| !(v[k].is_finite() && thrust[k].is_finite())) {
+    // a trajectory that stopped early (a failed receding horizon) ends in unflown nodes, NaN
+    // in speed and thrust: the binning covers the flown part
+    let flown = |k: usize| v[k].is_finite() && thrust[k].is_finite();
+    let unflown_tail = (0..n)
+        .rev()
+        .take_while(|&k| v[k].is_nan() && thrust[k].is_nan())
+        .count();
+    let n = n - unflown_tail;
+    if let Some(k) = (0..n).find(|&k| !flown(k)) {
         return Err(format!(
             "node {k}: V = {} and T = {} cannot be binned",
             v[k], thrust[k]
         ));
     }
+    if n < 2 {
+        return Err(format!("binning needs two or more flown nodes, found {n}"));
+    }
+    let (time, v, thrust) = (&time[..n], &v[..n], &thrust[..n]);
     let span = time[n - 1] - time[0];
     if span.is_nan() || span <= 0.0 || time.windows(2).any(|w| w[1] < w[0]) {
         return Err("the nodes' times must increase".into());
@@ -199,13 +219,7 @@ impl ExplicitComponent for VtBins {
             VarSpec::scalar(0.0).describe("operating points with nonzero weight"),
         );
         // constants of the trajectory: no partials
-        let none = || Sparsity::Coo {
-            rows: Vec::new(),
-            cols: Vec::new(),
-        };
-        for o in [v_bin, thrust_bin, weight, kept] {
-            io.declare_constant_partials(o, v, none());
-        }
+        io.declare_piecewise_constant();
         self.handles = Some(Handles {
             time,
             v,
@@ -229,9 +243,9 @@ impl ExplicitComponent for VtBins {
             &self.options,
         )
         .map_err(ComputeError::new)?;
-        let (v0, t0) = (points[0].0, points[0].1);
+        let v0 = points[0].0;
         for k in 0..self.options.slots {
-            let (vk, tk, wk) = points.get(k).copied().unwrap_or((v0, t0, 0.0));
+            let (vk, tk, wk) = points.get(k).copied().unwrap_or((v0, 0.0, 0.0));
             o[h.v_bin][k] = S::constant(vk);
             o[h.thrust_bin][k] = S::constant(tk);
             o[h.weight][k] = S::constant(wk);
@@ -273,7 +287,7 @@ mod tests {
             "{}",
             p[0].2
         );
-        // through the component: padding repeats the heaviest point at zero weight
+        // through the component: padding is the heaviest point's speed at zero thrust and weight
         let mut d = AutoDiff::explicit_on(VtBins::new(o).unwrap(), n).unwrap();
         let mut x = time.clone();
         x.extend(&v);
@@ -281,6 +295,7 @@ mod tests {
         let mut y = vec![0.0; d.io().output_len()];
         d.solve(&x, &mut y).unwrap();
         assert!((y[0] - 30.0).abs() < 1e-9 && (y[1] - 38.0).abs() < 1e-9 && y[2] == y[0]);
+        assert!((y[30] - 80.0).abs() < 1e-9 && y[30 + 2] == 0.0);
         assert_eq!(y[60 + 2], 0.0);
         assert_eq!(y[90], 2.0);
     }
@@ -299,6 +314,22 @@ mod tests {
             &Default::default(),
         );
         assert!(e.unwrap_err().contains("node 1"));
+        // an unflown tail is left out: the same bins as the flown part alone
+        let time: Vec<f64> = (0..6).map(|k| k as f64).collect();
+        let (v, t) = ([30.0, 31.0, 30.0, 31.0, f64::NAN, f64::NAN], [80.0; 6]);
+        let mut t = t.to_vec();
+        t[4] = f64::NAN;
+        t[5] = f64::NAN;
+        let tail = bin(&time, &v, &t, &Default::default()).unwrap();
+        let flown = bin(&time[..4], &v[..4], &t[..4], &Default::default()).unwrap();
+        assert_eq!(tail, flown);
+        let gap = bin(
+            &time,
+            &[30.0, f64::NAN, 30.0, 31.0, 30.0, 31.0],
+            &[80.0; 6],
+            &Default::default(),
+        );
+        assert!(gap.unwrap_err().contains("node 1"));
         let e = bin(
             &[1.0, 0.0],
             &[30.0, 31.0],

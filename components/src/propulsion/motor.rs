@@ -38,6 +38,12 @@ pub struct MotorOptions {
     /// nodes. Off in a trajectory, where the design is given and a peak over every node would
     /// be a kinked, dense output nobody reads.
     pub sizing: bool,
+    /// Size from the rated current and electrical power as inputs (`I_rated`, `P_rated`)
+    /// instead of the peak over the nodes. The peak is a kink wherever two nodes tie (as a
+    /// multipoint design's operating points do); an optimizer that owns the ratings, with
+    /// `current ≤ I_rated` and `P_motor ≤ P_rated` at every node, sizes the motor smoothly
+    /// (the epigraph of the peak). Needs `sizing`.
+    pub rated: bool,
 }
 
 impl Default for MotorOptions {
@@ -50,6 +56,7 @@ impl Default for MotorOptions {
             controller_specific_power: 22_059.0,
             controller_efficiency: 0.97,
             sizing: true,
+            rated: false,
         }
     }
 }
@@ -69,6 +76,8 @@ struct Handles {
     r0: Output,
     /// Motor and controller masses, when sizing.
     masses: Option<(Output, Output)>,
+    /// The rated current and power, when sizing from them.
+    ratings: Option<(Input, Input)>,
 }
 
 /// The motor and its controller.
@@ -95,6 +104,11 @@ impl Motor {
                 "need controller_efficiency ≤ 1 and a finite resistance_exponent, found {} and {}",
                 options.controller_efficiency, options.resistance_exponent
             ));
+        }
+        if options.rated && !options.sizing {
+            return Err(
+                "`rated` sizes the motor from its ratings, so it needs `sizing: true`".into(),
+            );
         }
         if !(options.mass_offset.is_finite() && options.mass_offset >= 0.0) {
             return Err(format!(
@@ -173,13 +187,37 @@ impl ExplicitComponent for Motor {
             io.declare_partials(o, i0, Sparsity::Dense);
         }
         io.declare_partials(r0, i0, Sparsity::Dense);
-        if let Some((motor_mass, controller_mass)) = masses {
-            for o in [motor_mass, controller_mass] {
-                io.declare_partials(o, torque, Sparsity::Dense);
-                io.declare_partials(o, kv, Sparsity::Dense);
-                io.declare_partials(o, i0, Sparsity::Dense);
+        let ratings = (self.options.sizing && self.options.rated).then(|| {
+            (
+                io.add_input(
+                    "I_rated",
+                    VarSpec::scalar(50.0)
+                        .units("A")
+                        .describe("rated (peak) current"),
+                ),
+                io.add_input(
+                    "P_rated",
+                    VarSpec::scalar(2000.0)
+                        .units("W")
+                        .describe("rated (peak) electrical power of the motor"),
+                ),
+            )
+        });
+        match (masses, ratings) {
+            (Some((motor_mass, controller_mass)), Some((i_rated, p_rated))) => {
+                io.declare_partials(motor_mass, i_rated, Sparsity::Dense);
+                io.declare_partials(motor_mass, kv, Sparsity::Dense);
+                io.declare_partials(controller_mass, p_rated, Sparsity::Dense);
             }
-            io.declare_partials(controller_mass, omega, Sparsity::Dense);
+            (Some((motor_mass, controller_mass)), None) => {
+                for o in [motor_mass, controller_mass] {
+                    io.declare_partials(o, torque, Sparsity::Dense);
+                    io.declare_partials(o, kv, Sparsity::Dense);
+                    io.declare_partials(o, i0, Sparsity::Dense);
+                }
+                io.declare_partials(controller_mass, omega, Sparsity::Dense);
+            }
+            _ => {}
         }
         self.handles = Some(Handles {
             torque,
@@ -193,6 +231,7 @@ impl ExplicitComponent for Motor {
             p_propulsion,
             r0,
             masses,
+            ratings,
         });
     }
 
@@ -238,9 +277,12 @@ impl ExplicitComponent for Motor {
             peak_current = Some(peak_current.map_or(current, |p| p.max_by_value(current)));
             peak_power = Some(peak_power.map_or(power, |p| p.max_by_value(power)));
         }
-        let (Some(i_max), Some(p_max)) = (peak_current, peak_power) else {
+        let (Some(mut i_max), Some(mut p_max)) = (peak_current, peak_power) else {
             return Err(ComputeError::new("the motor has no operating points"));
         };
+        if let Some((i_rated, p_rated)) = h.ratings {
+            (i_max, p_max) = (i[i_rated][0], i[p_rated][0]);
+        }
         if let Some((motor_mass, controller_mass)) = h.masses {
             let kv_rpm = kv * (60.0 / (2.0 * std::f64::consts::PI));
             o[motor_mass][0] = i_max / kv_rpm * opt.mass_slope + opt.mass_offset;
@@ -284,6 +326,36 @@ mod tests {
                 1e-6,
             );
         }
+    }
+
+    /// Rated sizing reads its masses from the ratings, by the same fit as the peak: at ratings
+    /// equal to the check case's peak the masses are the check case's, and the partials hold.
+    #[test]
+    fn rated_sizing_gives_the_peak_s_masses_at_the_peak_s_ratings() {
+        let rated = MotorOptions {
+            rated: true,
+            ..Default::default()
+        };
+        let mut d = AutoDiff::explicit(Motor::new(rated).unwrap()).unwrap();
+        let mut y = [0.0; 8];
+        // torque, omega, Kv, I0, I_rated, P_rated: the check case's 101 A and v·i
+        let p = 24.717_f64 * 101.0;
+        d.solve(&[20.0, 100.0, 5.0, 1.0, 101.0, p], &mut y).unwrap();
+        assert!((y[6] - 5.580).abs() < 5e-4, "motor mass {}", y[6]);
+        assert!(
+            (y[7] - p / 22_059.0).abs() < 1e-6,
+            "controller mass {}",
+            y[7]
+        );
+        fd_check(&mut d, &[20.0, 100.0, 5.0, 1.0, 120.0, 3000.0], 1e-6);
+        let not_sized = MotorOptions {
+            rated: true,
+            sizing: false,
+            ..Default::default()
+        };
+        assert!(Motor::new(not_sized)
+            .unwrap_err()
+            .contains("needs `sizing: true`"));
     }
 
     /// A windmilling propeller drives the motor as a generator: negative current and power,

@@ -1,0 +1,126 @@
+name: srhale_combined_gauss_seidel
+description: >
+  The seed paper's combined optimization (../shared/PAPER_MODELS.md): battery sizing, then the
+  propulsion design, then the receding-horizon path, then the steady-orbit baseline flown with
+  the same design, repeated as a fixed point between the four problem files. Each runs its own
+  driver (gauss_seidel over the orbit simulation, mdf by sqp, receding_horizon, simulate), and
+  they exchange named quantities: the masses and the propulsion (CT(J), CP(J) tables, tip
+  radius, Kv, I0) go forward, the trajectory's speed and thrust come back for the next
+  propulsion design, and the end-of-day energies come out. The total mass is fixed + battery +
+  propulsion, one for one. As in the paper, the first sweep's propeller is designed for the
+  steady orbit. Shorten the day with `--set quantities.day_s=3000 --set quantities.segments=200`.
+quantities:
+  fixed_mass: 213.0            # kg, everything but battery and propulsion
+  # kg, where the battery sizing starts: 4 × (6.16 kg of Table 4 blades, propeller_point.yaml,
+  # + 3.85 kg of motor at 27 A and Kv = 2 rad/s/V by the mass fit of PAPER_MODELS.md); the
+  # propulsion design replaces it
+  propulsion_mass: 40.0
+  battery_mass: 127.0          # kg, the paper's first iteration, where the sizing starts
+  specific_energy_wh_kg: 300.0
+  day_s: 86400.0               # the flown day, from sunrise
+  segments: 5760               # its 15 s steps
+  # the trajectory the first propulsion design is for: the steady orbit at 383 kg, held all
+  # day (propulsion_design.yaml's own default); the path replaces it
+  design_nodes: 2
+  design_time: [26160.0, 112560.0]
+  design_V: [33.4, 33.4]
+  design_thrust: [90.6, 90.6]
+  propulsion_iterations: 3000  # sqp's limit on the propulsion design
+  # the propulsion the design gives (null until it has run: the files' Table 4 propeller)
+  CT_table: null
+  CP_table: null
+  Rtip: null
+  Kv: null
+  I0: null
+# the path's end-of-day energy repeats only to about 0.3 % when the mass moves by 1e-6
+# (6.441, 6.419, 6.430 kWh over three sweeps of the shortened day, each receding horizon
+# landing on a slightly different local optimum), so a tighter tolerance would chase that
+driver:
+  type: gauss_seidel
+  max_iterations: 7
+  tolerance: 1.0e-2
+  coupling: [battery_mass, end_of_day_energy_kwh]
+  timeseries_from: path
+subproblems:
+  - name: battery
+    problem: battery_sizing.yaml
+    set:
+      quantities.fixed_mass: fixed_mass
+      quantities.propulsion_mass: propulsion_mass
+      quantities.battery_mass: battery_mass
+      quantities.specific_energy_wh_kg: specific_energy_wh_kg
+      quantities.CT_table: CT_table
+      quantities.CP_table: CP_table
+      quantities.Rtip: Rtip
+      quantities.Kv: Kv
+      quantities.I0: I0
+    results: { battery_mass: metrics.battery_mass }
+    derived:
+      total_mass: "fixed_mass + battery_mass + propulsion_mass"
+      initial_charge_j: "0.2*battery_mass*specific_energy_wh_kg*3600"
+  - name: propulsion
+    problem: propulsion_design.yaml
+    set:
+      components.trajectory.nodes: design_nodes
+      components.bins.nodes: design_nodes
+      inputs.day_time: design_time
+      inputs.day_V: design_V
+      inputs.day_thrust: design_thrust
+      design_variables.omega.initial: 90.0
+      optimizer.max_iterations: propulsion_iterations
+    results:
+      CT_table: outputs.CT_table
+      CP_table: outputs.CP_table
+      Rtip: design_variables.Rtip
+      chord: design_variables.chord
+      twist: design_variables.twist
+      Kv: design_variables.Kv
+      I0: design_variables.I0
+      propulsion_mass: outputs.propulsion_mass
+      propulsion_day_energy_mj: outputs.day_energy_mj
+      bins_kept: outputs.bins.bins_kept
+    derived:
+      total_mass: "fixed_mass + battery_mass + propulsion_mass"
+  - name: path
+    problem: path_day.yaml
+    set:
+      phase.duration: day_s
+      phase.transcription.segments: segments
+      inputs.mass: total_mass
+      inputs.battery_mass: battery_mass
+      inputs.CT_table: CT_table
+      inputs.CP_table: CP_table
+      inputs.Rtip: Rtip
+      inputs.Kv: Kv
+      inputs.I0: I0
+      phase.states.E_batt.initial: initial_charge_j
+    results:
+      end_of_day_energy_j: "last(finite(timeseries.E_total))"
+      flown_until_s: metrics.flown_until_s
+      design_time: timeseries.time
+      design_V: timeseries.V
+      design_thrust: timeseries.thrust
+      design_nodes: "len(timeseries.time)"
+    derived:
+      end_of_day_energy_kwh: "end_of_day_energy_j/3.6e6"
+  - name: baseline
+    problem: baseline_day.yaml
+    set:
+      phase.duration: day_s
+      phase.transcription.segments: segments
+      inputs.mass: total_mass
+      inputs.battery_mass: battery_mass
+      inputs.CT_table: CT_table
+      inputs.CP_table: CP_table
+      inputs.Rtip: Rtip
+      inputs.Kv: Kv
+      inputs.I0: I0
+      phase.states.E_batt.initial: initial_charge_j
+    results:
+      baseline_end_of_day_energy_kwh: "last(timeseries.E_total_kwh)"
+    derived:
+      energy_gain_percent: >-
+        100*(end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/abs(baseline_end_of_day_energy_kwh)
+metadata:
+  # one sweep of a 25-minute day: every scenario runs once (tests/srhale.rs runs two)
+  quick_check: ["quantities.day_s=1500", "quantities.segments=100", "driver.max_iterations=1"]
