@@ -182,3 +182,50 @@ optimizer: { type: ipm, tolerance: 1.0e-10, max_iterations: 200 }
                 .all(|row| row[t].is_finite() && row[xc].is_nan() && row[l].is_nan())
     );
 }
+
+/// The ladder's simulated restart: ẋ = u with u held at 2 from x(0) = 1 gives the guesses
+/// x = 1 + 2t at the nodes, and the control 2 everywhere.
+#[test]
+fn a_held_control_flies_the_states_forward() {
+    let text = r#"
+name: ramp
+phase:
+  transcription: { type: radau, segments: 4, order: 3 }
+  duration: 2.0
+  components:
+    - name: dynamics
+      type: expr
+      options: { exprs: ["xdot = u"] }
+  states:
+    x: { rate: xdot, initial: 1.0, guess: [0.0] }
+  controls:
+    u: { hold: true, guess: [0.0] }
+  objective: { final: x }
+driver: { type: monolithic }
+"#;
+    let loaded = solstice_engine::yaml::parse_problem("ramp.yaml", text, &[]).unwrap();
+    let registry = solstice_components::registry();
+    let held = [("u".to_string(), 2.0)].into_iter().collect();
+    let names = [
+        "x".to_string(),
+        "u_segments".to_string(),
+        "nothing".to_string(),
+    ];
+    let v = solstice_engine::driver::simulated_guess::simulate_horizon(
+        &loaded.spec,
+        &loaded.source,
+        &registry,
+        held,
+        &names,
+    )
+    .unwrap();
+    assert!(!v.contains_key("nothing"));
+    assert_eq!(v["u_segments"], vec![2.0; 4]);
+    let x = &v["x"];
+    assert_eq!(x.len(), 13);
+    assert!(
+        (x[0] - 1.0).abs() < 1e-12 && (x[12] - 5.0).abs() < 1e-9,
+        "{x:?}"
+    );
+    assert!(x.windows(2).all(|w| w[1] > w[0]), "{x:?}");
+}

@@ -293,7 +293,8 @@ fn build_pattern(io: &Io, implicit: bool) -> Result<(Pattern, SecondOrder), Stri
         }
         Ok(())
     };
-    if io.partials().is_empty() {
+    // no declarations means dense, unless the component is piecewise constant: it has none
+    if io.partials().is_empty() && !io.is_piecewise_constant() {
         for of in 0..io.outputs().len() {
             for j in 0..io.inputs().len() {
                 add(

@@ -334,7 +334,8 @@ impl Io {
     }
 
     /// Declares the component piecewise constant in its inputs (a binning, a table lookup by
-    /// cell): its outputs are constants to an optimizer, with no partials, and a finite
+    /// cell): its outputs are constants to an optimizer, with no partials (where a component
+    /// that declares none is otherwise taken as dense), and a finite
     /// difference across a cell edge is a jump, not a derivative, so the partials check skips
     /// it and says so.
     pub fn declare_piecewise_constant(&mut self) {

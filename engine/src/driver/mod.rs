@@ -15,6 +15,7 @@ mod receding;
 mod report;
 pub mod scenario;
 mod simulate;
+pub mod simulated_guess;
 mod solve;
 mod targets;
 

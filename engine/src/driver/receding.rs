@@ -5,8 +5,9 @@
 //! shifted by `shift` steps (the tail repeats the last node). The first `keep` steps of each
 //! horizon enter the trajectory; the next horizon starts `shift` steps on and overwrites any
 //! overlap. Final conditions and final constraints apply to the horizon that reaches the
-//! phase's end only. A horizon that fails is retried cold, then with looser tolerances; one that
-//! still fails stops the run with its place in the report, and the trajectory up to it. The
+//! phase's end only. A horizon that fails climbs a ladder of other starts (its primal values
+//! alone, a simulation with the controls held, the file's guesses, a looser tolerance); one
+//! that still fails stops the run with its place in the report, and the trajectory up to it. The
 //! stitched trajectory is then evaluated on the whole phase's model, so the report's defects,
 //! path constraints and objective are those of the full problem.
 
@@ -151,16 +152,43 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         let t0 = Instant::now();
         let mut outcome = None;
         let mut attempts = 0;
+        let mut tried: Vec<String> = Vec::new();
         for attempt in 0..rh.attempts.max(1) {
             attempts = attempt + 1;
             // the ladder: the previous horizon shifted (with its multipliers when asked), then
-            // its primal values alone with a fresh barrier, then the file's own guesses, then
-            // the shifted primal values at a looser tolerance
+            // its primal values alone with a fresh barrier, then a simulation from the
+            // horizon's start with the controls held, then the file's own guesses, then the
+            // shifted primal values at a looser tolerance
             let mut s = spec.clone();
-            if attempt >= 3 {
+            if attempt >= 4 {
                 s.optimizer = s.optimizer.loosened(100.0);
             }
-            let shifted_primal = attempt != 2;
+            let shifted_primal = !(2..4).contains(&attempt);
+            let simulated = match (attempt, &previous) {
+                (2, Some(prev)) => {
+                    let held = held_controls(&phase, &names, prev, rh.shift);
+                    let wanted: Vec<String> = names.iter().map(|(n, _, _)| n.clone()).collect();
+                    match super::simulated_guess::simulate_horizon(
+                        &spec,
+                        &problem.source,
+                        &problem.registry,
+                        held,
+                        &wanted,
+                    ) {
+                        Ok(v) => Some(v),
+                        Err(e) => {
+                            outcome =
+                                Some(Err(format!("horizon {index}: no simulated restart ({e})")));
+                            continue;
+                        }
+                    }
+                }
+                (2, None) => {
+                    tried.push(format!("{}: not possible (no previous horizon)", RUNGS[2]));
+                    continue;
+                }
+                _ => None,
+            };
             let warm_duals = match (&previous_duals, attempt) {
                 (Some((d, prev_steps)), 0) if rh.warm_start == HorizonWarmStart::PrimalDual => {
                     s.optimizer = s.optimizer.warm_started();
@@ -181,16 +209,32 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                 }
                 sub.initial_duals = warm_duals;
             }
+            if let Some(values) = &simulated {
+                for d in sub.targets.design.iter_mut() {
+                    if let Some(v) = values.get(&d.name).filter(|v| v.len() == d.var.size) {
+                        let mut guess = v.clone();
+                        if d.lower[0] == d.upper[0] {
+                            guess[0] = d.lower[0];
+                        }
+                        d.initial = Some(guess);
+                    }
+                }
+            }
             let report = sub.run(&RunOptions::default());
             if report.status == "converged" {
                 outcome = Some(Ok((sub, report)));
                 break;
             }
-            outcome = Some(Err(format!(
-                "horizon {index} (t = {:.1} s) ended {}: {}",
-                phase.initial_time + start as f64 * step,
+            tried.push(format!(
+                "{}: {} ({})",
+                RUNGS[attempt.min(4)],
                 report.status,
                 report.message
+            ));
+            outcome = Some(Err(format!(
+                "horizon {index} (t = {:.1} s) failed every attempt: {}",
+                phase.initial_time + start as f64 * step,
+                tried.join("; ")
             )));
         }
         let wall = t0.elapsed().as_secs_f64();
@@ -267,6 +311,37 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         failure,
         (phase.initial_time, step, per),
     )
+}
+
+/// The ladder's rungs, in the order they are tried.
+const RUNGS: [&str; 5] = [
+    "shifted warm start",
+    "shifted primal, fresh barrier",
+    "simulated restart",
+    "the file's guesses",
+    "looser tolerance",
+];
+
+/// Each control's value where the next horizon starts (`shift` steps into the previous one),
+/// by the control's name, for a held-controls simulation.
+fn held_controls(
+    phase: &crate::spec::PhaseSpec,
+    names: &[(String, usize, bool)],
+    previous: &[Vec<f64>],
+    shift: usize,
+) -> indexmap::IndexMap<String, f64> {
+    let states = phase.states.len();
+    phase
+        .controls
+        .keys()
+        .enumerate()
+        .filter_map(|(j, name)| {
+            let (_, u, _) = names.get(states + j)?;
+            let prev = previous.get(states + j)?;
+            let v = prev.get(shift * u).or(prev.last()).copied()?;
+            v.is_finite().then(|| (name.clone(), v))
+        })
+        .collect()
 }
 
 /// Sets the horizon's state and control guesses to the previous solution shifted by `shift`

@@ -239,8 +239,10 @@ pub struct RecedingHorizonSpec {
     /// Steps the window advances between horizons.
     pub shift: usize,
     /// Attempts per horizon before the run stops: the previous horizon shifted (with its
-    /// multipliers under `primal_dual`), its primal values alone with a fresh barrier, the
-    /// file's own guesses, then the shifted values at a 100× looser tolerance.
+    /// multipliers under `primal_dual`), its primal values alone with a fresh barrier, a
+    /// simulation from the horizon's start with every control held where the last horizon's
+    /// kept part ended (the `simulate` driver's integrator), the file's own guesses, then the
+    /// shifted values at a 100× looser tolerance.
     #[serde(default = "default_attempts")]
     pub attempts: usize,
     /// What each horizon takes from the last one.
@@ -260,7 +262,7 @@ pub enum HorizonWarmStart {
 }
 
 fn default_attempts() -> usize {
-    4
+    5
 }
 
 /// The starting values of a monolithic NLP's output variables.
