@@ -172,7 +172,7 @@ fn snapshot(model: &Model, refs: &[VarRef]) -> Vec<f64> {
 }
 
 /// The largest change between two snapshots, relative to `max(1, |before|)`.
-fn relative_change(before: &[f64], after: &[f64]) -> f64 {
+pub(super) fn relative_change(before: &[f64], after: &[f64]) -> f64 {
     before
         .iter()
         .zip(after)

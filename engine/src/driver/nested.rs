@@ -20,14 +20,14 @@ use super::{mdf, Problem, RunOptions};
 use crate::spec::GaussSeidelDriverSpec;
 use serde_json::{json, Value};
 
-/// The largest relative change of the `watched` quantities (all numeric ones when empty).
+/// The largest relative change of the `watched` quantities (all numeric ones when empty), by
+/// the design-variable sweeps' own measure; a quantity without a value on either side (the
+/// first sweep) has changed without bound.
 fn change(before: &Quantities, after: &Quantities, watched: &[String]) -> f64 {
-    let numbers = |v: Option<&Value>| -> Vec<f64> {
-        match v {
-            Some(Value::Number(n)) => vec![n.as_f64().unwrap_or(f64::NAN)],
-            Some(Value::Array(a)) => a.iter().map(|x| x.as_f64().unwrap_or(f64::NAN)).collect(),
-            _ => vec![f64::NAN],
-        }
+    let values = |q: &Quantities, name: &str| {
+        q.get(name)
+            .and_then(super::scenario::numbers)
+            .unwrap_or_else(|| vec![f64::NAN])
     };
     let names: Vec<&String> = if watched.is_empty() {
         after
@@ -40,19 +40,11 @@ fn change(before: &Quantities, after: &Quantities, watched: &[String]) -> f64 {
     };
     let mut worst: f64 = 0.0;
     for name in names {
-        let (b, a) = (numbers(before.get(name)), numbers(after.get(name)));
-        if a.len() != b.len() {
+        let (b, a) = (values(before, name), values(after, name));
+        if a.len() != b.len() || a.iter().chain(&b).any(|v| !v.is_finite()) {
             return f64::INFINITY;
         }
-        for (x, y) in b.iter().zip(&a) {
-            let d = (y - x).abs() / x.abs().max(1.0);
-            // a quantity without a value before (the first sweep) has changed without bound
-            worst = if d.is_nan() {
-                f64::INFINITY
-            } else {
-                worst.max(d)
-            };
-        }
+        worst = worst.max(super::gauss_seidel::relative_change(&b, &a));
     }
     worst
 }

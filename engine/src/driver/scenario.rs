@@ -157,7 +157,7 @@ fn parse_result(text: &str) -> Result<ResultPath, String> {
 }
 
 /// The numbers of a quantity (a number is a list of one).
-fn numbers(v: &Value) -> Option<Vec<f64>> {
+pub(super) fn numbers(v: &Value) -> Option<Vec<f64>> {
     match v {
         // JSON has no NaN: a missing number (a horizon never flown) reads as NaN
         Value::Null => Some(vec![f64::NAN]),
