@@ -229,3 +229,50 @@ driver: { type: monolithic }
     );
     assert!(x.windows(2).all(|w| w[1] > w[0]), "{x:?}");
 }
+
+/// The steps a shifted horizon adds past the last one's end are flown with the last controls
+/// held. On a tracking problem whose optimum is the ramp x = t, u = 1, that tail is the optimum
+/// itself, so every warm-started horizon converges at its first iteration; repeating the last
+/// node instead freezes x over the added steps and costs the interior point several more.
+#[test]
+fn the_simulated_tail_continues_the_trajectory() {
+    let text = r#"
+name: track
+phase:
+  transcription: { type: radau, segments: 60, order: 3 }
+  duration: 6.0
+  components:
+    - name: dynamics
+      type: expr
+      options:
+        exprs: ["xdot = u", "L = (x - time/(1.0))^2 + (u - 1)^2"]
+        variables: { time: { units: s } }
+  states:
+    x: { rate: xdot, initial: 0.0, guess: "t" }
+  controls:
+    u: { hold: true, lower: -3.0, upper: 3.0, guess: [1.0] }
+  objective: { integral: L }
+driver: { type: receding_horizon, horizon: 20, keep: 10, shift: 10 }
+optimizer: { type: ipm, tolerance: 1.0e-10 }
+"#;
+    let registry = solstice_components::registry();
+    let mut per_horizon = Vec::new();
+    for tail in ["simulate", "repeat"] {
+        let set = format!("driver.tail={tail}");
+        let mut p =
+            solstice_engine::driver::Problem::from_text("track.yaml", text, &[set], &registry)
+                .unwrap();
+        let r = p.run(&Default::default());
+        assert_eq!(r.status, "converged", "{tail}: {}", r.message);
+        assert!(r.objective.unwrap().value.abs() < 1e-12, "{tail}");
+        let horizons = r.metrics["horizons"].as_array().unwrap().clone();
+        assert_eq!(horizons.len(), 5);
+        let warm: Vec<u64> = horizons[1..]
+            .iter()
+            .map(|h| h["iterations"].as_u64().unwrap())
+            .collect();
+        per_horizon.push(warm);
+    }
+    assert!(per_horizon[0].iter().all(|&n| n == 1), "{per_horizon:?}");
+    assert!(per_horizon[1].iter().all(|&n| n > 1), "{per_horizon:?}");
+}

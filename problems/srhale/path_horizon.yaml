@@ -34,7 +34,9 @@ phase:
     - { name: dynamics, type: dynamics.point_mass }
     - name: propellers
       type: propulsion.propeller_curves
-      options: { propellers: 4 }
+      # the optimizer's trial points may dive out of the CT(J) table; torque >= 0 keeps the
+      # iterates inside it (CP crosses zero well before the table's end)
+      options: { propellers: 4, outside: linear }
     - name: motor
       type: motor.dc_first_order
       options: { sizing: false }

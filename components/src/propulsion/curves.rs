@@ -10,7 +10,12 @@
 //!   values too, and derivatives flow to both. (An Akima spline's slopes are not smooth in the
 //!   values, which matters when an optimizer moves the design behind the table.)
 //!
-//! A J outside the grid is an error naming the node, the J and the grid, not an extrapolation.
+//! A J outside the grid is, by default, an error naming the node, the J and the grid. With
+//! `outside: linear` the spline goes on as the straight line of its end slope (continuous in
+//! value and slope, as CasADi's linear interpolants extrapolate). An optimizer needs that: an
+//! interior-point method's trial points may leave the table while its iterates do not. A path's
+//! `torque ≥ 0` constraint keeps its optima inside the table, since CP crosses zero at a J well
+//! inside the default grid's end (about 1.25 for the Table 4 blade, against 1.6).
 
 use super::bem::{BladeGeometry, Inflow};
 use super::{Bem, BemOptions};
@@ -54,11 +59,17 @@ fn node_slopes<S: Scalar>(x: &[f64], y: &[S]) -> Vec<S> {
         .collect()
 }
 
-/// The cubic Hermite interpolant of `(x, y)` at `t`; `None` outside the grid.
-fn hermite<S: Scalar>(x: &[f64], y: &[S], slopes: &[S], t: S) -> Option<S> {
+/// The cubic Hermite interpolant of `(x, y)` at `t`. Outside the grid it is `None`, or with
+/// `linear` the line through the end point with the end slope.
+fn hermite<S: Scalar>(x: &[f64], y: &[S], slopes: &[S], t: S, linear: bool) -> Option<S> {
     let v = t.value();
-    if !(v >= x[0] && v <= x[x.len() - 1]) {
-        return None;
+    let last = x.len() - 1;
+    if !(v >= x[0] && v <= x[last]) {
+        if !linear || !v.is_finite() {
+            return None;
+        }
+        let end = if v < x[0] { 0 } else { last };
+        return Some(y[end] + slopes[end] * (t - x[end]));
     }
     let i = x
         .partition_point(|&k| k <= v)
@@ -273,6 +284,17 @@ impl ExplicitComponent for PerformanceTable {
     }
 }
 
+/// What `propulsion.propeller_curves` does at a J outside its table.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum OutsideTable {
+    /// An error naming the node, its J and the table's range.
+    #[default]
+    Error,
+    /// The straight line of the end slope, continuous in value and slope.
+    Linear,
+}
+
 /// Options of `propulsion.propeller_curves`.
 #[derive(Clone, Debug, Deserialize, JsonSchema)]
 #[serde(default, deny_unknown_fields)]
@@ -281,6 +303,8 @@ pub struct PropellerCurvesOptions {
     pub j_grid: Vec<f64>,
     /// Number of propellers (thrust and power are the total).
     pub propellers: usize,
+    /// A J outside the table: an error, or the linear extension of the spline.
+    pub outside: OutsideTable,
 }
 
 impl Default for PropellerCurvesOptions {
@@ -288,6 +312,7 @@ impl Default for PropellerCurvesOptions {
         Self {
             j_grid: default_grid(),
             propellers: 4,
+            outside: OutsideTable::Error,
         }
     }
 }
@@ -407,6 +432,7 @@ impl ExplicitComponent for PropellerCurves {
         let (ct_s, cp_s) = (node_slopes(grid, ct_t), node_slopes(grid, cp_t));
         let d = i[h.tip][0] * 2.0;
         let count = self.options.propellers as f64;
+        let linear = self.options.outside == OutsideTable::Linear;
         for k in 0..i[h.v].len() {
             let (v, omega, rho) = (i[h.v][k], i[h.omega][k], i[h.rho][k]);
             if omega.value() <= 0.0 {
@@ -427,8 +453,8 @@ impl ExplicitComponent for PropellerCurves {
                     grid[grid.len() - 1]
                 ))
             };
-            let ct = hermite(grid, ct_t, &ct_s, j).ok_or_else(outside)?;
-            let cp = hermite(grid, cp_t, &cp_s, j).ok_or_else(outside)?;
+            let ct = hermite(grid, ct_t, &ct_s, j, linear).ok_or_else(outside)?;
+            let cp = hermite(grid, cp_t, &cp_s, j, linear).ok_or_else(outside)?;
             let q = rho * n * n;
             let thrust_one = ct * q * d.powi(4);
             let power_one = cp * q * n * d.powi(5);
@@ -513,7 +539,7 @@ mod tests {
     }
 
     #[test]
-    fn a_j_outside_the_table_is_a_clear_error() {
+    fn a_j_outside_the_table_is_an_error_or_the_straight_end_line() {
         let mut curves =
             AutoDiff::explicit(PropellerCurves::new(Default::default()).unwrap()).unwrap();
         let (ct_t, cp_t) = PerformanceTable::table_4(&default_grid()).unwrap();
@@ -527,6 +553,25 @@ mod tests {
             "{}",
             e.message
         );
+        // extended linearly instead, the curve goes on along its end slope, and the partials
+        // agree with differences out there too
+        let options = PropellerCurvesOptions {
+            outside: OutsideTable::Linear,
+            ..Default::default()
+        };
+        let grid = default_grid();
+        let last = grid.len() - 1;
+        let mut linear =
+            AutoDiff::explicit(PropellerCurves::new(options.clone()).unwrap()).unwrap();
+        linear.solve(&x, &mut y).unwrap();
+        let end_slope = node_slopes(&grid, &x[..grid.len()])[last];
+        let expected = x[last] + end_slope * (y[0] - grid[last]);
+        assert!(y[0] > 2.0 && (y[1] - expected).abs() < 1e-12, "{y:?}");
+        let mut linear = AutoDiff::explicit_on(PropellerCurves::new(options).unwrap(), 2).unwrap();
+        let mut x2 = x[..2 * grid.len()].to_vec();
+        // one node below the table, one above
+        x2.extend([5.0, 90.0, 200.0, 80.0, 0.116, 0.11, 0.9555]);
+        fd_check(&mut linear, &x2, 1e-6);
         assert!(PropellerCurves::new(PropellerCurvesOptions {
             j_grid: vec![1.0, 0.5, 2.0],
             ..Default::default()

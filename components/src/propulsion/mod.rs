@@ -12,6 +12,7 @@ pub use actuator_disk::{ActuatorDisk, ActuatorDiskOptions};
 pub use bem::{Bem, BemOptions};
 pub use blade_structure::{BladeStructure, BladeStructureOptions};
 pub use curves::{
-    PerformanceTable, PerformanceTableOptions, PropellerCurves, PropellerCurvesOptions,
+    OutsideTable, PerformanceTable, PerformanceTableOptions, PropellerCurves,
+    PropellerCurvesOptions,
 };
 pub use motor::{Motor, MotorOptions};

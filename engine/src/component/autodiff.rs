@@ -34,7 +34,9 @@ pub struct AutoDiff<C, K> {
     dual_in: Vec<Dual64>,
     dual_states: Vec<Dual64>,
     dual_out: Vec<Dual64>,
-    plan: HessianPlan,
+    /// The second-order passes, planned on first use: a model that restricts them (the
+    /// monolithic driver) never pays for the plan over the whole pattern.
+    plan: std::sync::OnceLock<HessianPlan>,
     /// Columns to seed per colour of the second-order passes (the first-order colouring, or a
     /// finer one over the active columns after `restrict_second_order`).
     hyper_seeds: Vec<Vec<usize>>,
@@ -100,7 +102,7 @@ impl<C, K> AutoDiff<C, K> {
             reads[pattern.colour[c]].push(nz);
         }
         let (n_in, n_out) = (io.input_len(), io.output_len());
-        let plan = HessianPlan::new(&pattern, &second);
+        let plan = std::sync::OnceLock::new();
         let hyper_seeds = seeds.clone();
         let zero = HyperDual64::from(0.0);
         Ok(Self {
@@ -125,6 +127,12 @@ impl<C, K> AutoDiff<C, K> {
         })
     }
 
+    /// The second-order passes (planned over the whole pattern unless restricted).
+    fn plan(&self) -> &HessianPlan {
+        self.plan
+            .get_or_init(|| HessianPlan::new(&self.pattern, &self.second))
+    }
+
     /// The wrapped component.
     pub fn component(&self) -> &C {
         &self.component
@@ -145,7 +153,7 @@ impl<C, K> AutoDiff<C, K> {
             .map(|(&r, &c)| (r, c))
             .collect();
         let sub = Pattern::new(p.nrows, p.ncols, positions);
-        self.plan = HessianPlan::new(&sub, &self.second);
+        self.plan = std::sync::OnceLock::from(HessianPlan::new(&sub, &self.second));
         self.hyper_seeds = seeds_of(&sub);
     }
 
@@ -193,7 +201,7 @@ impl<C, K> AutoDiff<C, K> {
         for (d, &v) in self.hyper_states.iter_mut().zip(states) {
             *d = HyperDual64::from(v);
         }
-        let pass = &self.plan.passes[k];
+        let pass = &self.plan().passes[k];
         for (colour, first) in [(pass.first, true), (pass.second, false)] {
             for &c in &self.hyper_seeds[colour] {
                 let d = if c < n_in {
@@ -211,7 +219,7 @@ impl<C, K> AutoDiff<C, K> {
     }
 
     fn harvest_hyper(&self, k: usize, weights: &[f64], values: &mut [f64]) {
-        for &(row, entry) in &self.plan.passes[k].reads {
+        for &(row, entry) in &self.plan().passes[k].reads {
             values[entry] += weights[row] * self.hyper_out[row].eps1eps2;
         }
     }
@@ -266,7 +274,7 @@ fn build_pattern(io: &Io, implicit: bool) -> Result<(Pattern, SecondOrder), Stri
     let n_in = io.input_len();
     let n_vars = io.inputs().len();
     let mut positions = Vec::new();
-    let mut second = SecondOrder::new();
+    let mut second = SecondOrder::default();
     let mut add = |of: usize,
                    wrt: PartialWrt,
                    sparsity: &Sparsity,
@@ -395,7 +403,7 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
     }
 
     fn hessian_pattern(&self) -> Option<&HessianPattern> {
-        Some(&self.plan.pattern)
+        Some(&self.plan().pattern)
     }
 
     fn restrict_second_order(&mut self, columns: &[bool], rows: &[bool]) {
@@ -403,7 +411,7 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
     }
 
     fn second_order_passes(&self) -> usize {
-        self.plan.passes.len()
+        self.plan().passes.len()
     }
 
     fn weighted_hessian(
@@ -414,7 +422,7 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
         values.fill(0.0);
-        for k in 0..self.plan.passes.len() {
+        for k in 0..self.plan().passes.len() {
             self.seed_hyper(inputs, &[], k);
             self.component.compute(
                 &Inputs::new(&self.hyper_in),
@@ -551,7 +559,7 @@ impl<C: ImplicitComponent> Discipline for AutoDiff<C, ImplicitKind> {
     }
 
     fn hessian_pattern(&self) -> Option<&HessianPattern> {
-        Some(&self.plan.pattern)
+        Some(&self.plan().pattern)
     }
 
     fn restrict_second_order(&mut self, columns: &[bool], rows: &[bool]) {
@@ -559,7 +567,7 @@ impl<C: ImplicitComponent> Discipline for AutoDiff<C, ImplicitKind> {
     }
 
     fn second_order_passes(&self) -> usize {
-        self.plan.passes.len()
+        self.plan().passes.len()
     }
 
     fn weighted_hessian(
@@ -570,7 +578,7 @@ impl<C: ImplicitComponent> Discipline for AutoDiff<C, ImplicitKind> {
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
         values.fill(0.0);
-        for k in 0..self.plan.passes.len() {
+        for k in 0..self.plan().passes.len() {
             self.seed_hyper(inputs, outputs, k);
             self.component.residual(
                 &Inputs::new(&self.hyper_in),

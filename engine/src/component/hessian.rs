@@ -10,7 +10,7 @@
 
 use super::io::Linearity;
 use super::sparsity::Pattern;
-use std::collections::HashMap;
+use foldhash::{HashMap, HashMapExt};
 
 /// Declared second-order structure by partial position (output row, column): the linearity and
 /// the column variable's key. Positions not listed are nonlinear.
@@ -120,7 +120,7 @@ mod tests {
                     .into_iter()
                     .map(|(r, c)| (r, c + n)),
             );
-            let plan = HessianPlan::new(&Pattern::new(n, 2 * n, pos), &SecondOrder::new());
+            let plan = HessianPlan::new(&Pattern::new(n, 2 * n, pos), &SecondOrder::default());
             assert_eq!(plan.passes.len(), 3, "n = {n}");
             assert_eq!(plan.pattern.nnz(), 3 * n);
         }

@@ -16,7 +16,7 @@ use super::io::Io;
 use super::sparsity::Pattern;
 use super::traits::{ComputeError, Discipline, Kind};
 use crate::component::HessianPattern;
-use std::collections::HashMap;
+use foldhash::HashMap;
 
 /// Where a second-stage input comes from.
 #[derive(Clone, Copy, Debug)]

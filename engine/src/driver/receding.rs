@@ -2,7 +2,10 @@
 //!
 //! Each horizon is the phase re-posed over `horizon` steps from the current state (fixed as its
 //! initial value), solved by the monolithic NLP, and warm-started from the previous horizon
-//! shifted by `shift` steps (the tail repeats the last node). The first `keep` steps of each
+//! shifted by `shift` steps. The steps past the previous horizon's end are flown from its last
+//! state with its last controls held (`tail: simulate`), so the start satisfies the dynamics;
+//! repeating the last node instead (`tail: repeat`) leaves a whole step's change of every
+//! state as defects, which on the SRHALE path cost about twice the iterations. The first `keep` steps of each
 //! horizon enter the trajectory; the next horizon starts `shift` steps on and overwrites any
 //! overlap. Final conditions and final constraints apply to the horizon that reaches the
 //! phase's end only. A horizon that fails climbs a ladder of other starts (its primal values
@@ -14,8 +17,8 @@
 use super::report::Report;
 use super::{Problem, RunOptions};
 use crate::spec::{
-    DriverSpec, DurationSpec, HorizonWarmStart, MonolithicStart, RecedingHorizonSpec,
-    TranscriptionSpec,
+    DriverSpec, DurationSpec, HorizonTail, HorizonWarmStart, MonolithicStart, ProblemSpec,
+    RecedingHorizonSpec, TranscriptionSpec,
 };
 use serde_json::json;
 use std::time::Instant;
@@ -111,6 +114,8 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         .map(|s| s.initial.unwrap_or(f64::NAN))
         .collect();
     let mut previous: Option<Vec<Vec<f64>>> = None;
+    // the last horizon's step count
+    let mut previous_steps: usize = 0;
     // the last horizon's multipliers and its step count
     let mut previous_duals: Option<(super::NamedDuals, usize)> = None;
     let mut records = Vec::new();
@@ -153,6 +158,8 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         let mut outcome = None;
         let mut attempts = 0;
         let mut tried: Vec<String> = Vec::new();
+        // the simulated tail of the shifted start, flown once for every rung that shifts
+        let mut tail: Option<Result<indexmap::IndexMap<String, Vec<f64>>, String>> = None;
         for attempt in 0..rh.attempts.max(1) {
             attempts = attempt + 1;
             // the ladder: the previous horizon shifted (with its multipliers when asked), then
@@ -166,7 +173,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             let shifted_primal = !(2..4).contains(&attempt);
             let simulated = match (attempt, &previous) {
                 (2, Some(prev)) => {
-                    let held = held_controls(&phase, &names, prev, rh.shift);
+                    let held = held_controls(&phase, &names, prev, Some(rh.shift));
                     let wanted: Vec<String> = names.iter().map(|(n, _, _)| n.clone()).collect();
                     match super::simulated_guess::simulate_horizon(
                         &spec,
@@ -205,7 +212,20 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             };
             if shifted_primal {
                 if let Some(prev) = &previous {
-                    warm_start(&mut sub, &names, prev, rh.shift);
+                    if tail.is_none() && rh.tail == HorizonTail::Simulate {
+                        let added = steps.saturating_sub(previous_steps.saturating_sub(rh.shift));
+                        let t_end = phase.initial_time
+                            + (start + previous_steps).saturating_sub(rh.shift) as f64 * step;
+                        tail = Some(simulated_tail(
+                            &spec,
+                            (t_end, step, added),
+                            &names,
+                            prev,
+                            problem,
+                        ));
+                    }
+                    let tail = tail.as_ref().and_then(|t| t.as_ref().ok());
+                    warm_start(&mut sub, &names, prev, (rh.shift, previous_steps), tail);
                 }
                 sub.initial_duals = warm_duals;
             }
@@ -274,6 +294,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                     wall_time_s: wall,
                 });
                 previous = Some(values);
+                previous_steps = steps;
                 previous_duals = report.duals.clone().map(|d| (d, steps));
             }
             Some(Err(message)) => {
@@ -322,13 +343,13 @@ const RUNGS: [&str; 5] = [
     "looser tolerance",
 ];
 
-/// Each control's value where the next horizon starts (`shift` steps into the previous one),
-/// by the control's name, for a held-controls simulation.
+/// Each control's value `shift` steps into the previous horizon (where the next one starts),
+/// or at its end for `None`, by the control's name, for a held-controls simulation.
 fn held_controls(
     phase: &crate::spec::PhaseSpec,
     names: &[(String, usize, bool)],
     previous: &[Vec<f64>],
-    shift: usize,
+    shift: Option<usize>,
 ) -> indexmap::IndexMap<String, f64> {
     let states = phase.states.len();
     phase
@@ -338,26 +359,78 @@ fn held_controls(
         .filter_map(|(j, name)| {
             let (_, u, _) = names.get(states + j)?;
             let prev = previous.get(states + j)?;
-            let v = prev.get(shift * u).or(prev.last()).copied()?;
+            let v = match shift {
+                Some(shift) => prev.get(shift * u).or(prev.last()),
+                None => prev.last(),
+            }
+            .copied()?;
             v.is_finite().then(|| (name.clone(), v))
         })
         .collect()
 }
 
+/// The steps a shifted horizon adds past the previous one's end, flown from its last state
+/// with its last controls held: `grid` is the tail's start time, the step and the step count.
+/// The values of each of `names` start at the previous horizon's end node.
+fn simulated_tail(
+    horizon: &ProblemSpec,
+    grid: (f64, f64, usize),
+    names: &[(String, usize, bool)],
+    previous: &[Vec<f64>],
+    problem: &Problem,
+) -> Result<indexmap::IndexMap<String, Vec<f64>>, String> {
+    let (t0, step, added) = grid;
+    if added == 0 {
+        return Ok(Default::default());
+    }
+    let mut spec = horizon.clone();
+    let Some(ph) = spec.phase.as_mut() else {
+        return Err("no phase".into());
+    };
+    let held = held_controls(ph, names, previous, None);
+    ph.transcription = with_segments(&ph.transcription, added);
+    ph.duration = DurationSpec::Fixed(added as f64 * step);
+    ph.initial_time = t0;
+    for (k, s) in ph.states.values_mut().enumerate() {
+        s.initial = previous.get(k).and_then(|v| v.last()).copied();
+        s.r#final = None;
+    }
+    ph.initial_constraints.clear();
+    ph.final_constraints.clear();
+    let wanted: Vec<String> = names.iter().map(|(n, _, _)| n.clone()).collect();
+    super::simulated_guess::simulate_horizon(
+        &spec,
+        &problem.source,
+        &problem.registry,
+        held,
+        &wanted,
+    )
+}
+
 /// Sets the horizon's state and control guesses to the previous solution shifted by `shift`
-/// steps, repeating the last value at the tail.
+/// steps (`steps` long), its steps past the previous end from `tail` (values from the
+/// previous end node on), else repeating the last value.
 fn warm_start(
     sub: &mut Problem,
     names: &[(String, usize, bool)],
     previous: &[Vec<f64>],
-    shift: usize,
+    (shift, steps): (usize, usize),
+    tail: Option<&indexmap::IndexMap<String, Vec<f64>>>,
 ) {
     for ((name, u, _), prev) in names.iter().zip(previous) {
         let offset = shift * u;
+        let flown = tail.and_then(|t| t.get(name));
         if let Some(d) = sub.targets.design.iter_mut().find(|d| &d.name == name) {
             let n = d.var.size;
             let guess: Vec<f64> = (0..n)
-                .map(|j| prev.get(offset + j).or(prev.last()).copied().unwrap_or(0.0))
+                .map(|j| {
+                    let k = offset + j;
+                    prev.get(k)
+                        .or_else(|| flown.and_then(|t| t.get(k - steps * u)))
+                        .or(prev.last())
+                        .copied()
+                        .unwrap_or(0.0)
+                })
                 .collect();
             // the first node is fixed by the initial condition: keep the bounds' value there
             let mut guess = guess;

@@ -248,6 +248,22 @@ pub struct RecedingHorizonSpec {
     /// What each horizon takes from the last one.
     #[serde(default)]
     pub warm_start: HorizonWarmStart,
+    /// How the steps a shifted horizon adds past the last one's end are guessed.
+    #[serde(default)]
+    pub tail: HorizonTail,
+}
+
+/// The guess for the steps a shifted horizon adds past the previous horizon's end.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum HorizonTail {
+    /// Flown by the `simulate` driver's integrator from the previous horizon's last state,
+    /// every control held at its last value: the guess satisfies the dynamics.
+    #[default]
+    Simulate,
+    /// The previous horizon's last node repeated (its states frozen, so the added steps start
+    /// with defects of a whole step's change).
+    Repeat,
 }
 
 /// What a receding horizon's NLP starts from.

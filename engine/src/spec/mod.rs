@@ -13,9 +13,9 @@ mod values;
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
 pub use decomposition::{AtcElementSpec, AtcSpec, SubproblemSpec};
 pub use driver::{
-    AtcDriverSpec, DriverSpec, ExplicitOutputs, GaussSeidelDriverSpec, HorizonWarmStart,
-    Integrator, MonolithicStart, OptimizerSpec, RecedingHorizonSpec, SimulateDriverSpec,
-    TotalsMode,
+    AtcDriverSpec, DriverSpec, ExplicitOutputs, GaussSeidelDriverSpec, HorizonTail,
+    HorizonWarmStart, Integrator, MonolithicStart, OptimizerSpec, RecedingHorizonSpec,
+    SimulateDriverSpec, TotalsMode,
 };
 pub use phase::{
     guess_values, ControlSpec, DurationSpec, Guess, ParameterSpec, PhaseObjective, PhaseSpec,
