@@ -276,3 +276,48 @@ optimizer: { type: ipm, tolerance: 1.0e-10 }
     assert!(per_horizon[0].iter().all(|&n| n == 1), "{per_horizon:?}");
     assert!(per_horizon[1].iter().all(|&n| n > 1), "{per_horizon:?}");
 }
+
+/// The accuracy check replays the held controls by RK4. On ẋ = u·x with u held at 1 over 1 s,
+/// four trapezoidal steps give x(1) = (1.125/0.875)⁴ = 2.7326 while the flight gives e: the
+/// replay must find e (to RK4's error at 50 sub-steps) and report the difference.
+#[test]
+fn the_replay_flies_the_held_controls_accurately() {
+    let text = r#"
+name: growth
+phase:
+  transcription: { type: trapezoidal, segments: 4 }
+  duration: 1.0
+  components:
+    - name: dynamics
+      type: expr
+      options: { exprs: ["xdot = u*x"] }
+  states:
+    x: { rate: xdot, initial: 1.0, guess: [1.0, 3.0] }
+  controls:
+    u: { hold: true, lower: 1.0, upper: 1.0, guess: [1.0] }
+  objective: { final: x }
+driver: { type: receding_horizon, horizon: 4, keep: 4, shift: 4, replay: { substeps: 50 } }
+optimizer: { type: ipm, tolerance: 1.0e-12 }
+"#;
+    let registry = solstice_components::registry();
+    let mut p =
+        solstice_engine::driver::Problem::from_text("growth.yaml", text, &[], &registry).unwrap();
+    let r = p.run(&Default::default());
+    assert_eq!(r.status, "converged", "{}", r.message);
+    let x = &r.metrics["replay"]["states"]["x"];
+    let trapezoid = (1.125f64 / 0.875).powi(4);
+    let collocation = x["collocation"].as_f64().unwrap();
+    let replayed = x["replayed"].as_f64().unwrap();
+    assert!((collocation - trapezoid).abs() < 1e-8, "{x}");
+    assert!((replayed - std::f64::consts::E).abs() < 1e-9, "{x}");
+    assert!((x["difference"].as_f64().unwrap() - (replayed - collocation)).abs() < 1e-12);
+    assert_eq!(r.metrics["replay"]["steps"], 4);
+
+    // a control that is not held per step has no replay, and says why
+    let free = text.replace("hold: true, ", "");
+    let mut p =
+        solstice_engine::driver::Problem::from_text("growth.yaml", &free, &[], &registry).unwrap();
+    let r = p.run(&Default::default());
+    let why = r.metrics["replay"]["error"].as_str().unwrap();
+    assert!(why.contains("`u` is not held"), "{why}");
+}

@@ -101,8 +101,11 @@ subproblems:
       design_V: timeseries.V
       design_thrust: timeseries.thrust
       design_nodes: "len(timeseries.time)"
+      # the accuracy check: the same controls flown by RK4 (path_day.yaml's driver.replay)
+      replayed_energy_difference_j: metrics.replay.outputs.E_total.difference
     derived:
       end_of_day_energy_kwh: "end_of_day_energy_j/3.6e6"
+      replay_error_percent: "100*replayed_energy_difference_j/end_of_day_energy_j"
   - name: baseline
     problem: baseline_day.yaml
     set:

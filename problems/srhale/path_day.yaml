@@ -104,7 +104,15 @@ flight_modes:
     - { name: climb, when: ["gamma >= 0.002", "h >= 18400"] }
     - { name: descent, when: ["gamma <= -0.002", "h >= 18400"] }
     - { name: charge }
-driver: { type: receding_horizon, horizon: 75, keep: 10, shift: 10 }
+# the accuracy check: the held controls flown again by RK4 at 20 sub-steps per 15 s step, the
+# battery's power solved so that the surplus P_total follows the optimum's step means (the
+# battery takes whatever the replayed flight really needs); metrics.replay has the differences
+driver:
+  type: receding_horizon
+  horizon: 75
+  keep: 10
+  shift: 10
+  replay: { substeps: 20, solve: { P_total: P_battery } }
 # the adaptive barrier (IPOPT's quality function) halves the iterations of warm-started horizons
 # here: 1,203 against 2,480 over the first 56 minutes (16 horizons), 15.5 s against 28 s
 optimizer: { type: ipm, tolerance: 1.0e-8, max_iterations: 500, mu_strategy: adaptive }

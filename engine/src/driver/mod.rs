@@ -12,6 +12,7 @@ mod mdf;
 mod monolithic;
 mod nested;
 mod receding;
+pub mod replay;
 mod report;
 pub mod scenario;
 mod simulate;

@@ -324,14 +324,158 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         }
         start += rh.shift;
     }
-    finish(
+    let mut report = finish(
         problem,
         &names,
         &stitched,
         records,
         failure,
         (phase.initial_time, step, per),
+    );
+    if let (Some(settings), Some(metrics)) = (&rh.replay, report.metrics.as_object_mut()) {
+        let clock = Instant::now();
+        let mut check = replay_check(problem, &names, &stitched, per, settings);
+        if let Some(c) = check.as_object_mut() {
+            c.insert("wall_time_s".into(), json!(clock.elapsed().as_secs_f64()));
+        }
+        if options.verbose {
+            println!("replay: {}", summary(&check));
+        }
+        metrics.insert("replay".into(), check);
+    }
+    report
+}
+
+/// One line of the replay's end differences.
+fn summary(check: &serde_json::Value) -> String {
+    if let Some(e) = check.get("error").and_then(|e| e.as_str()) {
+        return e.to_string();
+    }
+    let mut parts = Vec::new();
+    for group in ["states", "outputs"] {
+        if let Some(m) = check.get(group).and_then(|g| g.as_object()) {
+            for (name, v) in m {
+                parts.push(format!(
+                    "{name} {:+.4e}",
+                    v["difference"].as_f64().unwrap_or(f64::NAN)
+                ));
+            }
+        }
+    }
+    format!(
+        "end differences (replayed − collocation): {}",
+        parts.join(", ")
     )
+}
+
+/// Replays the flown steps' held controls and compares the replay with the collocation at
+/// every step boundary: for each state and output, the end values, their difference and the
+/// largest difference on the way. A control that is not held per step is an error entry.
+fn replay_check(
+    problem: &Problem,
+    names: &[(String, usize, bool)],
+    stitched: &[Vec<f64>],
+    per: usize,
+    settings: &crate::spec::ReplaySpec,
+) -> serde_json::Value {
+    let substeps = settings.substeps;
+    let Some(phase) = problem.original.phase.as_ref() else {
+        return json!({"error": "no phase"});
+    };
+    let states = phase.states.len();
+    // the flown steps: the first state's finite end nodes
+    let flown = stitched
+        .first()
+        .and_then(|v| v.iter().rposition(|x| x.is_finite()))
+        .map_or(0, |k| k / per);
+    let mut schedule = indexmap::IndexMap::new();
+    for (j, (control, spec)) in phase.controls.iter().enumerate() {
+        if !spec.hold {
+            return json!({"error": format!("the replay needs held controls; `{control}` is not held")});
+        }
+        let values = &stitched[states + j];
+        schedule.insert(control.clone(), values[..flown.min(values.len())].to_vec());
+    }
+    // an output the replay follows: its mean over each step's nodes after the first
+    let core = &problem.model.core;
+    let mut solve = Vec::new();
+    for (output, control) in &settings.solve {
+        let Ok(v) = core.resolve(output) else {
+            return json!({"error": format!("the replay follows `{output}`, which is not a variable of the phase")});
+        };
+        if !phase.controls.contains_key(control) {
+            return json!({"error": format!("the replay solves for `{control}`, which is not a control")});
+        }
+        let values = &core.values[core.global_range(&v)];
+        let means: Vec<f64> = (0..flown)
+            .map(|k| {
+                let nodes = values.get(k * per + 1..=(k + 1) * per).unwrap_or(&[]);
+                nodes.iter().sum::<f64>() / nodes.len().max(1) as f64
+            })
+            .collect();
+        solve.push((output.clone(), control.clone(), means));
+    }
+    let replayed = match super::replay::replay(
+        &problem.original,
+        &problem.source,
+        &problem.registry,
+        &schedule,
+        &solve,
+        substeps,
+    ) {
+        Ok(r) => r,
+        Err(e) => {
+            // every figure a caller may read is there, as null (NaN), beside the reason
+            let blank = |list: Vec<String>| -> serde_json::Map<String, serde_json::Value> {
+                list.into_iter()
+                    .map(|n| (n, json!({"collocation": null, "replayed": null, "difference": null, "max_abs_difference": null})))
+                    .collect()
+            };
+            let state_names = names.iter().take(states).map(|n| n.0.clone()).collect();
+            return json!({
+                "error": e,
+                "states": blank(state_names),
+                "outputs": blank(problem.spec.outputs.clone()),
+            });
+        }
+    };
+    let compare = |replay: &[f64], at_boundary: &dyn Fn(usize) -> Option<f64>| {
+        let mut largest = 0.0f64;
+        let mut end = json!(null);
+        for (k, &r) in replay.iter().enumerate() {
+            if let Some(c) = at_boundary(k) {
+                largest = largest.max((r - c).abs());
+                end = json!({"collocation": c, "replayed": r, "difference": r - c});
+            }
+        }
+        if let Some(e) = end.as_object_mut() {
+            e.insert("max_abs_difference".into(), json!(largest));
+        }
+        end
+    };
+    let mut state_checks = serde_json::Map::new();
+    for (k, (name, _, _)) in names.iter().take(states).enumerate() {
+        if let Some(r) = replayed.states.get(name) {
+            let column = &stitched[k];
+            state_checks.insert(name.clone(), compare(r, &|b| column.get(b * per).copied()));
+        }
+    }
+    let mut output_checks = serde_json::Map::new();
+    for (name, r) in &replayed.outputs {
+        let Ok(v) = core.resolve(name) else { continue };
+        let values = &core.values[core.global_range(&v)];
+        if values.len() != stitched[0].len() {
+            continue;
+        }
+        output_checks.insert(name.clone(), compare(r, &|b| values.get(b * per).copied()));
+    }
+    json!({
+        "substeps": substeps,
+        "steps": flown,
+        "until_s": replayed.time.last(),
+        "states": state_checks,
+        "outputs": output_checks,
+    })
 }
 
 /// The ladder's rungs, in the order they are tried.

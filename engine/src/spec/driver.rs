@@ -251,6 +251,28 @@ pub struct RecedingHorizonSpec {
     /// How the steps a shifted horizon adds past the last one's end are guessed.
     #[serde(default)]
     pub tail: HorizonTail,
+    /// The accuracy check: the stitched trajectory's held controls replayed by RK4 from the
+    /// phase's start, its differences from the collocation in `metrics.replay`.
+    #[serde(default)]
+    pub replay: Option<ReplaySpec>,
+}
+
+/// The accuracy check of a receding-horizon trajectory.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ReplaySpec {
+    /// RK4 steps per control step.
+    #[serde(default = "default_replay_substeps")]
+    pub substeps: usize,
+    /// Controls solved for instead of held, by the output that follows the optimum: `{P_total:
+    /// P_battery}` frees the battery's power so that the power surplus is the optimum's step
+    /// mean, and the battery takes what the replayed flight really needs.
+    #[serde(default)]
+    pub solve: indexmap::IndexMap<String, String>,
+}
+
+fn default_replay_substeps() -> usize {
+    20
 }
 
 /// The guess for the steps a shifted horizon adds past the previous horizon's end.

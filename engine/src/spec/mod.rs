@@ -14,7 +14,7 @@ pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, N
 pub use decomposition::{AtcElementSpec, AtcSpec, SubproblemSpec};
 pub use driver::{
     AtcDriverSpec, DriverSpec, ExplicitOutputs, GaussSeidelDriverSpec, HorizonTail,
-    HorizonWarmStart, Integrator, MonolithicStart, OptimizerSpec, RecedingHorizonSpec,
+    HorizonWarmStart, Integrator, MonolithicStart, OptimizerSpec, RecedingHorizonSpec, ReplaySpec,
     SimulateDriverSpec, TotalsMode,
 };
 pub use phase::{

@@ -64,6 +64,25 @@ impl<'a> Marcher<'a> {
         }
     }
 
+    /// Holds control `control` (by index) at `value` in the active mode from now on, if the
+    /// mode holds it.
+    pub fn hold(&mut self, control: usize, value: f64) {
+        if let Some(h) = self.plan.modes[self.mode]
+            .held
+            .iter_mut()
+            .find(|(k, _)| *k == control)
+        {
+            h.1 = value;
+        }
+    }
+
+    /// Sets the target value of the active mode's equation `equation` (by index) from now on.
+    pub fn set_target(&mut self, equation: usize, value: f64) {
+        if let Some(e) = self.plan.modes[self.mode].equations.get_mut(equation) {
+            e.1 = value;
+        }
+    }
+
     /// The plan (for reading values).
     pub fn plan(&self) -> &SimulationPlan {
         self.plan

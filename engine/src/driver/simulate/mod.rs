@@ -20,7 +20,7 @@
 //! time series holds the trajectory up to that instant.
 
 pub(crate) mod condition;
-mod march;
+pub(crate) mod march;
 mod plan;
 
 pub use plan::SimulationPlan;

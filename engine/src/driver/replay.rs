@@ -1,0 +1,171 @@
+//! The accuracy check of an optimized trajectory: its held controls replayed from the phase's
+//! initial state by the `simulate` driver's integrator, with many sub-steps per control step.
+//!
+//! A collocation scheme satisfies its dynamics only at its nodes, in its own polynomial. At
+//! 15 s steps, close to an aircraft's phugoid period, a coarse transcription can find a path
+//! that looks better than it flies. Replaying the same piecewise-constant controls with a fine
+//! integrator (RK4 at `substeps` per step) gives the trajectory those controls really fly; the
+//! difference at the end (of the battery's energy, say) is the transcription's error, reported
+//! beside the collocation's figure. The replay is open loop: on an unstable mode the
+//! difference grows, and it is reported, not corrected.
+
+use super::simulate::march::{Interrupt, Marcher};
+use super::Problem;
+use crate::registry::Registry;
+use crate::spec::{
+    DriverSpec, DurationSpec, Integrator, ModeSpec, ProblemSpec, SimulateDriverSpec,
+    SimulationSpec, TranscriptionSpec,
+};
+use crate::yaml::SourceMap;
+use indexmap::IndexMap;
+
+/// The mode name of the replay's simulation.
+const REPLAY: &str = "replay";
+
+/// The replayed trajectory at every control step's boundary.
+#[derive(Clone, Debug, Default)]
+pub struct Replayed {
+    /// Boundary times, s.
+    pub time: Vec<f64>,
+    /// Each state's values at the boundaries, by name.
+    pub states: IndexMap<String, Vec<f64>>,
+    /// Each of the problem's `outputs` that the point model has, at the boundaries.
+    pub outputs: IndexMap<String, Vec<f64>>,
+}
+
+/// Replays `schedule` (each control's value per step, by name; every control of the phase
+/// must be there) over its steps from the phase's start, `substeps` RK4 steps each, on the
+/// problem `spec`'s phase model at one node. `solve` frees controls instead: each entry is an
+/// output, the control solved so that the output follows its values (one per step), and those
+/// values (a battery's power left free so that the surplus follows the optimum's, say).
+pub fn replay(
+    spec: &ProblemSpec,
+    source: &SourceMap,
+    registry: &Registry,
+    schedule: &IndexMap<String, Vec<f64>>,
+    solve: &[(String, String, Vec<f64>)],
+    substeps: usize,
+) -> Result<Replayed, String> {
+    let phase = spec.phase.as_ref().ok_or("no phase to replay")?;
+    let DurationSpec::Fixed(duration) = phase.duration else {
+        return Err("the replay needs a fixed phase duration".into());
+    };
+    let segments = match phase.transcription {
+        TranscriptionSpec::Trapezoidal { segments }
+        | TranscriptionSpec::HermiteSimpson { segments }
+        | TranscriptionSpec::Radau { segments, .. } => segments,
+    };
+    let steps = schedule.values().map(Vec::len).min().unwrap_or(0);
+    if steps == 0 || steps > segments {
+        return Err(format!(
+            "the replay needs between 1 and {segments} control steps, found {steps}"
+        ));
+    }
+    let step = duration / segments as f64;
+    let mut held = IndexMap::new();
+    let mut equations = IndexMap::new();
+    for (output, _, targets) in solve {
+        let first = targets
+            .first()
+            .copied()
+            .ok_or_else(|| format!("the replay's target for `{output}` has no values"))?;
+        equations.insert(output.clone(), first);
+    }
+    for name in phase.controls.keys() {
+        if solve.iter().any(|(_, c, _)| c == name) {
+            continue;
+        }
+        let values = schedule
+            .get(name)
+            .ok_or_else(|| format!("the replay has no schedule for control `{name}`"))?;
+        held.insert(name.clone(), values[0]);
+    }
+    // the point model is what is integrated; the grid model is kept small
+    let mut spec = spec.clone();
+    if let Some(ph) = spec.phase.as_mut() {
+        ph.transcription = TranscriptionSpec::Trapezoidal { segments: 1 };
+    }
+    let mut modes = IndexMap::new();
+    modes.insert(
+        REPLAY.to_string(),
+        ModeSpec {
+            hold: held,
+            solve: equations,
+            ..Default::default()
+        },
+    );
+    spec.simulation = Some(SimulationSpec {
+        initial_mode: REPLAY.into(),
+        modes,
+        events: IndexMap::new(),
+    });
+    spec.flight_modes = None;
+    let settings = SimulateDriverSpec {
+        integrator: Integrator::Rk4,
+        substeps: substeps.max(1),
+        ..Default::default()
+    };
+    spec.driver = DriverSpec::Simulate(settings.clone());
+    let mut problem =
+        Problem::from_spec(spec, source.clone(), registry).map_err(|e| e.to_string())?;
+    let mut plan = problem
+        .simulation
+        .take()
+        .ok_or("the replay's simulation was not built")?;
+    let t0 = plan.initial_time;
+    let columns: Vec<Vec<f64>> = plan
+        .controls
+        .iter()
+        .map(|c| schedule[&c.name].clone())
+        .collect();
+    let state_names: Vec<String> = plan.states.iter().map(|s| s.name.clone()).collect();
+    let output_names: Vec<String> = plan.outputs.iter().map(|r| r.name.clone()).collect();
+    let mut s: Vec<f64> = plan.states.iter().map(|s| s.initial).collect();
+    let mut out = Replayed::default();
+    let mut marcher = Marcher::new(&mut plan, &settings);
+    let record = |marcher: &Marcher, out: &mut Replayed, t: f64| {
+        let plan = marcher.plan();
+        let core = &plan.model.core;
+        let at = |r: &crate::model::VarRef| core.values[core.global_range(r).start];
+        out.time.push(t);
+        for (name, st) in state_names.iter().zip(&plan.states) {
+            out.states
+                .entry(name.clone())
+                .or_default()
+                .push(at(&st.var));
+        }
+        for (name, r) in output_names.iter().zip(&plan.outputs) {
+            out.outputs.entry(name.clone()).or_default().push(at(r));
+        }
+    };
+    let failure = |t: f64, e: Interrupt| match e {
+        Interrupt::Failure { time, message } => {
+            format!("the replay failed at t = {time:.1} s: {message}")
+        }
+        Interrupt::Stop { time, reason } => {
+            format!("the replay stopped at t = {time:.1} s ({reason}), from t = {t:.1} s")
+        }
+    };
+    for k in 0..steps {
+        for (c, values) in columns.iter().enumerate() {
+            marcher.hold(c, values[k]);
+        }
+        for (e, (_, _, targets)) in solve.iter().enumerate() {
+            marcher.set_target(e, targets.get(k).copied().unwrap_or(f64::NAN));
+        }
+        let start = t0 + k as f64 * step;
+        if k == 0 {
+            marcher
+                .enter(marcher.mode, start, &s)
+                .map_err(|e| failure(start, e))?;
+            record(&marcher, &mut out, start);
+        }
+        let h = step / settings.substeps as f64;
+        for i in 0..settings.substeps {
+            let t = start + h * i as f64;
+            s = marcher.advance(t, &s, h).map_err(|e| failure(t, e))?;
+        }
+        record(&marcher, &mut out, start + step);
+    }
+    Ok(out)
+}
