@@ -321,3 +321,37 @@ optimizer: { type: ipm, tolerance: 1.0e-12 }
     let why = r.metrics["replay"]["error"].as_str().unwrap();
     assert!(why.contains("`u` is not held"), "{why}");
 }
+
+/// A state that rides its bound ends a horizon a hair outside it (the interior point relaxes
+/// bounds by about 1e-8); the next horizon starts from it put back on the bound instead of
+/// failing to be posed. Here x = 1 runs down to its bound 0 and stays there.
+#[test]
+fn a_state_on_its_bound_carries_into_the_next_horizon() {
+    let text = r#"
+name: bound
+phase:
+  transcription: { type: radau, segments: 60, order: 3 }
+  duration: 6.0
+  components:
+    - name: dynamics
+      type: expr
+      options: { exprs: ["xdot = u", "L = 10*x + u^2"] }
+  states:
+    x: { rate: xdot, initial: 1.0, lower: 0.0, guess: [1.0, 0.0] }
+  controls:
+    u: { hold: true, guess: [-1.0] }
+  objective: { integral: L }
+driver: { type: receding_horizon, horizon: 20, keep: 10, shift: 10 }
+optimizer: { type: ipm, tolerance: 1.0e-8 }
+"#;
+    let registry = solstice_components::registry();
+    let mut p =
+        solstice_engine::driver::Problem::from_text("bound.yaml", text, &[], &registry).unwrap();
+    let r = p.run(&Default::default());
+    assert_eq!(r.status, "converged", "{}", r.message);
+    assert_eq!(r.metrics["horizons"].as_array().unwrap().len(), 5);
+    let x = &r.design_variables["x"];
+    assert!(x.iter().all(|&v| v > -1e-7), "{x:?}");
+    assert!(x.last().unwrap().abs() < 1e-6, "{x:?}");
+    assert!(r.metrics["max_defect"].as_f64().unwrap() < 1e-6);
+}

@@ -130,3 +130,33 @@ fn a_scenario_that_cannot_be_read_back_fails_with_the_sweeps_so_far() {
     assert!(r.message.contains("metrics.nothing"), "{}", r.message);
     assert_eq!(r.metrics["iterations"].as_array().unwrap().len(), 1);
 }
+
+/// The summary formulas see the final quantities and, as `first_NAME`, the first sweep's: the
+/// first sweep starts from y2 = 1, so its y1 differs from the fixed point's by a known amount.
+/// A name that is neither is a load error with its place and a suggestion.
+#[test]
+fn the_summary_reads_the_final_and_the_first_sweep() {
+    let summary = r#"driver.summary={y1_change: "y1 - first_y1", doubled: "2*y1_change"}"#;
+    let r = common::run("sellar/scenarios/gauss_seidel.yaml", &[summary]);
+    assert_eq!(r.status, "converged", "{}", r.message);
+    let sweeps = r.metrics["iterations"].as_array().unwrap();
+    let first_y1 = sweeps[0]["quantities"]["y1"].as_f64().unwrap();
+    let y1 = r.metrics["y1"].as_f64().unwrap();
+    let change = r.metrics["y1_change"].as_f64().unwrap();
+    assert!(
+        (change - (y1 - first_y1)).abs() < 1e-12 && change.abs() > 1e-3,
+        "{change}"
+    );
+    assert_eq!(r.metrics["doubled"].as_f64().unwrap(), 2.0 * change);
+    assert!(r.metrics.get("summary_errors").is_none());
+
+    let typo = r#"driver.summary={gain: "y1 - first_y3"}"#;
+    let e = common::load("sellar/scenarios/gauss_seidel.yaml", &[typo])
+        .map(|_| ())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("`driver.summary.gain`") && e.contains("first_y3") && e.contains("`first_y1`"),
+        "{e}"
+    );
+}

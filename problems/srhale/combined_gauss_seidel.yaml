@@ -41,6 +41,13 @@ driver:
   tolerance: 1.0e-2
   coupling: [battery_mass, end_of_day_energy_kwh]
   timeseries_from: path
+  # against the first sweep's steady orbit (the paper's 20.2 %, +2.36 h)
+  summary:
+    combined_gain_percent: >-
+      100*(end_of_day_energy_kwh - first_baseline_end_of_day_energy_kwh)/battery_capacity_kwh
+    flight_time_gain_h: >-
+      (end_of_day_energy_kwh - first_baseline_end_of_day_energy_kwh)/(night_power_w/1000)
+    battery_mass_kg: battery_mass
 subproblems:
   - name: battery
     problem: battery_sizing.yaml
@@ -58,6 +65,7 @@ subproblems:
     derived:
       total_mass: "fixed_mass + battery_mass + propulsion_mass"
       initial_charge_j: "0.2*battery_mass*specific_energy_wh_kg*3600"
+      battery_capacity_kwh: "battery_mass*specific_energy_wh_kg/1000"
   - name: propulsion
     problem: propulsion_design.yaml
     set:
@@ -76,6 +84,7 @@ subproblems:
       twist: design_variables.twist
       Kv: design_variables.Kv
       I0: design_variables.I0
+      R0: "first(outputs.R0)"
       propulsion_mass: outputs.propulsion_mass
       propulsion_day_energy_mj: outputs.day_energy_mj
       bins_kept: outputs.bins.bins_kept
@@ -103,9 +112,17 @@ subproblems:
       design_nodes: "len(timeseries.time)"
       # the accuracy check: the same controls flown by RK4 (path_day.yaml's driver.replay)
       replayed_energy_difference_j: metrics.replay.outputs.E_total.difference
+      min_battery_j: "min(finite(timeseries.E_batt))"
+      # the draw at the last flown node (the night orbit's), for the flight-time measure
+      night_power_w: "last(finite(timeseries.P_battery))"
+      night_speed_ms: "last(finite(timeseries.V))"
+      night_thrust_n: "last(finite(timeseries.thrust))"
+      flight_modes: metrics.flight_modes
     derived:
       end_of_day_energy_kwh: "end_of_day_energy_j/3.6e6"
-      replay_error_percent: "100*replayed_energy_difference_j/end_of_day_energy_j"
+      min_battery_kwh: "min_battery_j/3.6e6"
+      # against the day's collected energy scale: the battery's capacity
+      replay_error_percent: "100*replayed_energy_difference_j/3.6e6/battery_capacity_kwh"
   - name: baseline
     problem: baseline_day.yaml
     set:
@@ -121,9 +138,12 @@ subproblems:
       phase.states.E_batt.initial: initial_charge_j
     results:
       baseline_end_of_day_energy_kwh: "last(timeseries.E_total_kwh)"
+    # the paper's gain (its Fig. 10) is the difference in end-of-day state of charge, in
+    # points of the battery's capacity: 20.2 % of 134 kg at 300 Wh/kg is 8.1 kWh, its +2.36 h
+    # at a 3.4 kW night draw
     derived:
       energy_gain_percent: >-
-        100*(end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/abs(baseline_end_of_day_energy_kwh)
+        100*(end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/battery_capacity_kwh
 metadata:
   # one sweep of a 25-minute day: every scenario runs once (tests/srhale.rs runs two)
   quick_check: ["quantities.day_s=1500", "quantities.segments=100", "driver.max_iterations=1"]

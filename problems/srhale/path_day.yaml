@@ -70,8 +70,10 @@ phase:
     V: { rate: Vdot, initial: 35.08, lower: 10.0, upper: 100.0, guess: [35.08], units: m/s }
     gamma: { rate: gammadot, initial: 0.0, lower: -0.0872664626, upper: 0.0872664626, guess: [0.0], units: rad }
     psi: { rate: psidot, initial: 1.5707963268, guess: "pi/2 + 0.011693*(t - 26160)", units: rad }
-    # 20 % of E_max = 125 kg · 300 Wh/kg
-    E_batt: { rate: E_batt_dot, initial: 2.7e7, lower: 0.0, guess: [2.7e7], units: J, ref: 1.0e7 }
+    # 20 % of E_max = 125 kg · 300 Wh/kg. No lower bound: E_batt is the energy account, and a
+    # design that cannot last the night ends below zero, as the baseline simulation does (the
+    # deficit is the finding; metrics.replay and the combined file's min_battery_kwh show it)
+    E_batt: { rate: E_batt_dot, initial: 2.7e7, guess: [2.7e7], units: J, ref: 1.0e7 }
   controls:
     alpha: { hold: true, lower: -0.0872664626, upper: 0.1483529864, guess: [0.0449476], units: rad, rate_penalty: 1.0 }
     phi: { hold: true, lower: -0.0872664626, upper: 0.0872664626, guess: [0.0418], units: rad, rate_penalty: 1.0 }

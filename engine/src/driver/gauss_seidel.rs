@@ -161,7 +161,39 @@ pub fn resolve_subproblems(
             scenario: None,
         });
     }
+    if let DriverSpec::GaussSeidel(gs) = &spec.driver {
+        check_summary(gs, &known, map)?;
+    }
     Ok(out)
+}
+
+/// Checks the summary formulas at load: each parses and reads only quantities, their
+/// `first_` values, or the summary entries before it.
+fn check_summary(
+    gs: &GaussSeidelDriverSpec,
+    known: &super::scenario::Quantities,
+    map: &SourceMap,
+) -> Result<(), SetupError> {
+    let mut names: Vec<String> = known.keys().cloned().collect();
+    names.extend(known.keys().map(|k| format!("first_{k}")));
+    for (name, text) in &gs.summary {
+        let at = format!("driver.summary.{name}");
+        let e = super::scenario::parse_formula(name, text).map_err(|m| SetupError::Invalid {
+            location: map.locate(&at),
+            component: None,
+            message: m,
+        })?;
+        if let Some(n) = e.inputs().iter().find(|n| !names.contains(n)) {
+            return Err(SetupError::Unknown {
+                location: map.locate(&at),
+                what: "quantity (driver.summary)".into(),
+                name: n.to_string(),
+                suggestions: suggest(n, names.iter().map(String::as_str)),
+            });
+        }
+        names.push(name.clone());
+    }
+    Ok(())
 }
 
 /// Values of `refs` in the model, concatenated.

@@ -57,6 +57,33 @@ fn scalars(q: &Quantities) -> serde_json::Map<String, Value> {
         .collect()
 }
 
+/// Evaluates the summary formulas over the final quantities and the first sweep's (as
+/// `first_NAME`), in order, each seeing the ones before it. A formula that cannot be evaluated
+/// (a quantity the run never reached) is null, with the reason in the second list.
+fn summarize(
+    formulas: &indexmap::IndexMap<String, String>,
+    last: &Quantities,
+    first: Option<&Quantities>,
+) -> (serde_json::Map<String, Value>, Vec<String>) {
+    let mut q = last.clone();
+    for (k, v) in first.into_iter().flatten() {
+        q.insert(format!("first_{k}"), v.clone());
+    }
+    let mut out = serde_json::Map::new();
+    let mut errors = Vec::new();
+    for (name, text) in formulas {
+        let value = super::scenario::parse_formula(name, text)
+            .and_then(|e| super::scenario::evaluate(&e, &q))
+            .unwrap_or_else(|e| {
+                errors.push(format!("driver.summary.{name}: {e}"));
+                Value::Null
+            });
+        q.insert(name.clone(), value.clone());
+        out.insert(name.clone(), value);
+    }
+    (out, errors)
+}
+
 /// Runs the sweeps over the scenarios.
 pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptions) -> Report {
     let subs = problem.subproblems.clone();
@@ -84,6 +111,8 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
             return r;
         }
     }
+    // the quantities after the first sweep, for the summary's `first_NAME`
+    let mut first: Option<Quantities> = None;
     'sweeps: for iteration in 1..=gs.max_iterations {
         sweeps = iteration;
         let before = q.clone();
@@ -141,6 +170,9 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
                 }
             }
         }
+        if first.is_none() {
+            first = Some(q.clone());
+        }
         let change = change(&before, &q, &gs.coupling);
         history.push(json!({
             "iteration": iteration,
@@ -178,6 +210,11 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
     // every quantity, lists too, so that a file including this one can read them back
     let mut metrics: serde_json::Map<String, Value> =
         q.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+    let (summary, errors) = summarize(&gs.summary, &q, first.as_ref());
+    metrics.extend(summary);
+    if !errors.is_empty() {
+        metrics.insert("summary_errors".into(), json!(errors));
+    }
     metrics.insert("iterations".into(), Value::Array(history));
     metrics.insert(
         "subproblems".into(),

@@ -137,7 +137,16 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         ph.initial_time = phase.initial_time + start as f64 * step;
         for (k, s) in ph.states.values_mut().enumerate() {
             if index > 0 {
-                s.initial = Some(current[k]);
+                // the interior point relaxes bounds by about 1e-8 relative (IPOPT's
+                // bound_relax_factor), so the carried state may sit just outside its bound;
+                // it is put back on it, or the next horizon could not be posed
+                let lower = s.lower.unwrap_or(f64::NEG_INFINITY);
+                let upper = s.upper.unwrap_or(f64::INFINITY);
+                s.initial = Some(if lower <= upper {
+                    current[k].clamp(lower, upper)
+                } else {
+                    current[k]
+                });
             }
             if !last {
                 s.r#final = None;

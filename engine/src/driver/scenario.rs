@@ -97,7 +97,7 @@ pub struct Scenario {
     derived: Vec<(String, Expression)>,
 }
 
-fn parse_formula(name: &str, text: &str) -> Result<Expression, String> {
+pub(super) fn parse_formula(name: &str, text: &str) -> Result<Expression, String> {
     Expression::parse(&format!("{name} = {text}")).map_err(|e| e.to_string())
 }
 
@@ -191,7 +191,7 @@ fn to_value(x: Vec<f64>) -> Value {
 }
 
 /// Evaluates `e` over the quantities.
-fn evaluate(e: &Expression, q: &Quantities) -> Result<Value, String> {
+pub(super) fn evaluate(e: &Expression, q: &Quantities) -> Result<Value, String> {
     let mut args = Vec::new();
     for name in e.inputs() {
         let v = q

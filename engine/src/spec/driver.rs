@@ -201,6 +201,11 @@ pub struct GaussSeidelDriverSpec {
     /// `timeseries.csv`); the last scenario with a time series when absent.
     #[serde(default)]
     pub timeseries_from: Option<String>,
+    /// For scenarios: formulas evaluated once after the last sweep, over every quantity's final
+    /// value and, as `first_NAME`, its value after the first sweep (a gain against the first
+    /// iteration's baseline, say). Their values join `metrics`.
+    #[serde(default)]
+    pub summary: indexmap::IndexMap<String, String>,
 }
 
 impl Default for GaussSeidelDriverSpec {
@@ -212,6 +217,7 @@ impl Default for GaussSeidelDriverSpec {
             coupling: Vec::new(),
             metrics: Vec::new(),
             timeseries_from: None,
+            summary: Default::default(),
         }
     }
 }
