@@ -368,14 +368,17 @@ fn write_plots(
     };
     for p in plots {
         let path = dir.join(&p.file);
-        let Some(x) = column(&p.x) else {
+        let Some(mut x) = column(&p.x) else {
             eprintln!("plot {}: no column `{}` in the time series", p.file, p.x);
             continue;
         };
+        for v in &mut x {
+            *v = p.x_scale * *v + p.x_offset;
+        }
         let mut ys: Vec<(String, Vec<f64>)> = Vec::new();
         for n in &p.y {
             match column(n) {
-                Some(v) => ys.push((n.clone(), v)),
+                Some(v) => ys.push((n.clone(), v.iter().map(|v| v * p.y_scale).collect())),
                 // e.g. a vector output a simulation's point model does not tabulate
                 None => eprintln!(
                     "plot {}: no column `{n}` in the time series; left out",

@@ -144,6 +144,18 @@ subproblems:
     derived:
       energy_gain_percent: >-
         100*(end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/battery_capacity_kwh
+# the final sweep's path, as the paper's figures draw it (local standard time in hours)
+plots:
+  - { file: energy.png, title: "Total and battery energy (Fig. 7a)", x: time, x_scale: 2.77778e-4,
+      y: [E_total, E_batt], y_scale: 2.77778e-7, x_label: "local time, h", y_label: "energy, kWh" }
+  - { file: state_of_charge.png, title: "Battery state of charge (Fig. 7b)", x: time,
+      x_scale: 2.77778e-4, y: [soc], x_label: "local time, h", y_label: "state of charge" }
+  - { file: altitude.png, title: "Altitude (Fig. 8)", x: time, x_scale: 2.77778e-4, y: [h],
+      y_scale: 1.0e-3, x_label: "local time, h", y_label: "altitude, km" }
+  - { file: ground_track.png, title: "Ground track (Fig. 6)", x: y, y: [x], x_label: "east, m",
+      y_label: "north, m", equal_aspect: true }
+  - { file: speed_thrust.png, title: "Speed and thrust", x: time, x_scale: 2.77778e-4,
+      y: [V, thrust], x_label: "local time, h", y_label: "V, m/s; thrust, N" }
 metadata:
   # one sweep of a 25-minute day: every scenario runs once (tests/srhale.rs runs two)
   quick_check: ["quantities.day_s=1500", "quantities.segments=100", "driver.max_iterations=1"]

@@ -335,8 +335,11 @@ fn check_plots(
                 .enumerate()
                 .map(|(j, y)| (format!("{here}.y[{j}]"), y)),
         );
+        // a scenario file's time series is a nested file's, known only when it has run: a
+        // column it lacks is reported when the plot is drawn
+        let from_scenario = spec.subproblems.iter().any(|s| s.problem.is_some());
         for (path, name) in named {
-            if !columns.contains(&name.as_str()) {
+            if !from_scenario && !columns.contains(&name.as_str()) {
                 return Err(SetupError::Unknown {
                     location: map.locate(&path),
                     what: "time-series column (time, a state, a control, or a name in `outputs`)"

@@ -57,7 +57,7 @@ pub struct TransitionSpec {
 }
 
 /// One PNG figure drawn from the run's time series (`DIR/<file>`).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PlotSpec {
     /// File name, e.g. `altitude.png`.
@@ -79,6 +79,20 @@ pub struct PlotSpec {
     /// Same scale on both axes (a ground track).
     #[serde(default)]
     pub equal_aspect: bool,
+    /// The horizontal column is drawn as `x_scale·x + x_offset` (seconds to hours:
+    /// `x_scale: 2.7778e-4`).
+    #[serde(default = "unit_scale")]
+    pub x_scale: f64,
+    /// Added to the horizontal column after scaling.
+    #[serde(default)]
+    pub x_offset: f64,
+    /// The vertical columns are drawn times this (J to kWh: `y_scale: 2.7778e-7`).
+    #[serde(default = "unit_scale")]
+    pub y_scale: f64,
+}
+
+fn unit_scale() -> f64 {
+    1.0
 }
 
 /// The flight modes read off a finished trajectory (a reusable analysis of the time series):
