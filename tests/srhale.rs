@@ -438,9 +438,26 @@ mod combined {
         let path = m["end_of_day_energy_kwh"].as_f64().unwrap();
         let base = m["baseline_end_of_day_energy_kwh"].as_f64().unwrap();
         let gain = m["energy_gain_percent"].as_f64().unwrap();
-        assert!((gain - 100.0 * (path - base) / base.abs()).abs() < 1e-9);
+        // the paper's measure: points of the battery's state of charge
+        let capacity = m["battery_capacity_kwh"].as_f64().unwrap();
+        assert!((capacity - q(1, "battery_mass") * 0.3).abs() < 1e-9);
+        assert!((gain - 100.0 * (path - base) / capacity).abs() < 1e-9);
         // 25 minutes after sunrise the optimized path already holds more than the orbit
         assert!(path > base, "path {path} kWh, orbit {base} kWh");
+        // the summary measures against the first sweep's orbit, flown with the first design
+        let first_base = q(0, "baseline_end_of_day_energy_kwh");
+        let combined = m["combined_gain_percent"].as_f64().unwrap();
+        assert!((combined - 100.0 * (path - first_base) / capacity).abs() < 1e-9);
+        let night = m["night_power_w"].as_f64().unwrap();
+        let hours = m["flight_time_gain_h"].as_f64().unwrap();
+        assert!((hours - (path - first_base) / (night / 1000.0)).abs() < 1e-9);
+        assert!(m.get("summary_errors").is_none(), "{}", m["summary_errors"]);
+        // the replay flew the same controls: the morning's energy agrees to a fraction of 1 %
+        let replay = m["replay_error_percent"].as_f64().unwrap();
+        assert!(replay.abs() < 1.0, "{replay} %");
+        assert!(m["flight_modes"]["stretches"]
+            .as_array()
+            .is_some_and(|s| !s.is_empty()));
         assert_eq!(m["flown_until_s"].as_f64().unwrap(), 26160.0 + 1500.0);
         let ts = r.timeseries.as_ref().unwrap();
         assert!(ts.columns.iter().any(|c| c == "E_batt") && ts.rows.len() > 100);
