@@ -7,6 +7,14 @@ use crate::scalar::Scalar;
 impl Code {
     /// Evaluates every element of `out`.
     pub(super) fn run<S: Scalar>(&self, args: &[&[S]], out: &mut [S]) {
+        if out.len() > 1 && self.run_lanes(args, out) {
+            return;
+        }
+        self.run_elements(args, out);
+    }
+
+    /// Evaluates every element of `out`, one element at a time.
+    pub(super) fn run_elements<S: Scalar>(&self, args: &[&[S]], out: &mut [S]) {
         let mut stack = Vec::with_capacity(self.stack_hint);
         for (i, o) in out.iter_mut().enumerate() {
             *o = self.exec(0, i, args, &mut stack);

@@ -19,6 +19,7 @@ mod assign;
 mod ast;
 mod compile;
 mod eval;
+mod lanes;
 mod lexer;
 mod parser;
 mod shape;
