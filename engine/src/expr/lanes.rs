@@ -9,7 +9,7 @@
 //! order, as [`Code::run`]'s loop, so the results are identical. Programs with a `sum` (whose
 //! sub-program runs at its own index) take the element-at-a-time loop.
 
-use super::compile::{Code, Op};
+use super::compile::{Binary, Code, Op};
 use super::eval::{apply_binary, apply_unary};
 use crate::scalar::Scalar;
 
@@ -75,18 +75,14 @@ impl Code {
                     match (lhs, rhs) {
                         (Lane::One(a), Lane::One(c)) => Lane::One(apply_binary(b, a, c)),
                         (Lane::Many(mut v), r) => {
-                            for (i, x) in v.iter_mut().enumerate() {
-                                *x = apply_binary(b, *x, r.at(args, i));
-                            }
+                            with_binary(b, &mut v, &r, args, false);
                             if let Lane::Many(w) = r {
                                 spare.push(w);
                             }
                             Lane::Many(v)
                         }
                         (l, Lane::Many(mut v)) => {
-                            for (i, x) in v.iter_mut().enumerate() {
-                                *x = apply_binary(b, l.at(args, i), *x);
-                            }
+                            with_binary(b, &mut v, &l, args, true);
                             Lane::Many(v)
                         }
                         (l, r) => {
@@ -134,6 +130,34 @@ impl Code {
             *o = result.at(args, i);
         }
         true
+    }
+}
+
+/// `v[i] = v[i] ∘ other[i]` (or `other[i] ∘ v[i]` when `swapped`) for the instruction `b`,
+/// with the instruction and the operand's kind decided once, outside the loop.
+fn with_binary<S: Scalar>(b: Binary, v: &mut [S], other: &Lane<S>, args: &[&[S]], swapped: bool) {
+    match b {
+        Binary::Add => zip(v, other, args, swapped, |x, y| x + y),
+        Binary::Sub => zip(v, other, args, swapped, |x, y| x - y),
+        Binary::Mul => zip(v, other, args, swapped, |x, y| x * y),
+        Binary::Div => zip(v, other, args, swapped, |x, y| x / y),
+        _ => zip(v, other, args, swapped, |x, y| apply_binary(b, x, y)),
+    }
+}
+
+#[inline(always)]
+fn zip<S: Scalar>(
+    v: &mut [S],
+    other: &Lane<S>,
+    args: &[&[S]],
+    swapped: bool,
+    f: impl Fn(S, S) -> S,
+) {
+    let apply = |x: &mut S, y: S| *x = if swapped { f(y, *x) } else { f(*x, y) };
+    match other {
+        Lane::One(c) => v.iter_mut().for_each(|x| apply(x, *c)),
+        Lane::Arg(k) => v.iter_mut().zip(args[*k]).for_each(|(x, &y)| apply(x, y)),
+        Lane::Many(w) => v.iter_mut().zip(w).for_each(|(x, &y)| apply(x, y)),
     }
 }
 
