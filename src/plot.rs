@@ -60,7 +60,7 @@ const PALETTE: [RGBColor; 10] = [
 /// Point `i` is `(x[i], y[i])`, so both slices must have the same length.
 /// A point where either coordinate is NaN or infinite is not drawn and
 /// splits the curve: the line stops before it and starts again after it.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Series<'a> {
     /// Name shown in the legend (the legend appears only with two or more series).
     pub label: &'a str,
@@ -68,6 +68,32 @@ pub struct Series<'a> {
     pub x: &'a [f64],
     /// Vertical coordinates.
     pub y: &'a [f64],
+    /// How the points are drawn.
+    pub style: Style<'a>,
+}
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, Default)]
+pub enum Style<'a> {
+    /// A line through the points in order.
+    #[default]
+    Line,
+    /// A marker at each point. With weights (one per point), a marker's area and shade grow
+    /// with its weight, and a point whose weight is zero, negative or not finite is not drawn.
+    Scatter {
+        /// One weight per point, if any.
+        weights: Option<&'a [f64]>,
+    },
+}
+
+/// Values whose distribution along the horizontal axis shades the plot's background, darker
+/// where more of them fall (a heat map of use behind a design curve).
+#[derive(Debug, Clone, Copy)]
+pub struct Heat<'a> {
+    /// Legend entry for the shading.
+    pub label: &'a str,
+    /// The values, in the horizontal axis' units; those outside the axis are not counted.
+    pub values: &'a [f64],
 }
 
 /// What a figure shows.
@@ -85,6 +111,8 @@ pub struct Figure<'a> {
     /// (for x–y pictures such as a ground track); the axis with the smaller
     /// data extent is widened around its centre to make that so.
     pub equal_aspect: bool,
+    /// Background shading by the distribution of some values along the horizontal axis.
+    pub heat: Option<Heat<'a>>,
 }
 
 /// Renders `figure` to a PNG file at `path` (1000×640 px).
@@ -193,6 +221,8 @@ impl Span {
 struct Layout {
     /// For each series, the maximal runs of consecutive finite points.
     runs: Vec<Vec<Vec<(f64, f64)>>>,
+    /// For each scatter series, the weight of each drawn point (empty for a line).
+    weights: Vec<Vec<f64>>,
     x: Span,
     y: Span,
 }
@@ -203,6 +233,7 @@ impl Layout {
             return Err("the figure has no series".to_string());
         }
         let mut runs = Vec::with_capacity(figure.series.len());
+        let mut weights = Vec::with_capacity(figure.series.len());
         let mut x: Option<Span> = None;
         let mut y: Option<Span> = None;
         for s in &figure.series {
@@ -217,7 +248,29 @@ impl Layout {
             if s.x.is_empty() {
                 return Err(format!("series '{}' has no points", s.label));
             }
-            let series_runs = finite_runs(s.x, s.y);
+            let series_runs = match s.style {
+                Style::Line => {
+                    weights.push(Vec::new());
+                    finite_runs(s.x, s.y)
+                }
+                Style::Scatter { weights: w } => {
+                    if let Some(w) = w.filter(|w| w.len() != s.x.len()) {
+                        return Err(format!(
+                            "series '{}' has {} points but {} weights",
+                            s.label,
+                            s.x.len(),
+                            w.len()
+                        ));
+                    }
+                    let (points, w) = scatter_points(s.x, s.y, w);
+                    weights.push(w);
+                    if points.is_empty() {
+                        Vec::new()
+                    } else {
+                        vec![points]
+                    }
+                }
+            };
             for &(px, py) in series_runs.iter().flatten() {
                 x = Some(extend(x, px));
                 y = Some(extend(y, py));
@@ -234,7 +287,12 @@ impl Layout {
                 x.lo, x.hi, y.lo, y.hi
             ));
         }
-        Ok(Layout { runs, x, y })
+        Ok(Layout {
+            runs,
+            weights,
+            x,
+            y,
+        })
     }
 }
 
@@ -246,6 +304,21 @@ fn extend(span: Option<Span>, v: f64) -> Span {
             hi: s.hi.max(v),
         },
     }
+}
+
+/// A scatter series' drawn points and their weights (1 each without weights): the finite
+/// points of positive, finite weight.
+fn scatter_points(x: &[f64], y: &[f64], weights: Option<&[f64]>) -> (Vec<(f64, f64)>, Vec<f64>) {
+    let mut points = Vec::new();
+    let mut kept = Vec::new();
+    for (k, (&px, &py)) in x.iter().zip(y).enumerate() {
+        let w = weights.map_or(1.0, |w| w[k]);
+        if px.is_finite() && py.is_finite() && w.is_finite() && w > 0.0 {
+            points.push((px, py));
+            kept.push(w);
+        }
+    }
+    (points, kept)
 }
 
 /// Splits the points `(x[i], y[i])` into maximal runs of finite points.
@@ -400,8 +473,31 @@ fn draw(path: &Path, figure: &Figure, layout: &Layout) -> Result<(), String> {
         .draw()
         .map_err(|e| err(&e))?;
 
+    if let Some(heat) = &figure.heat {
+        draw_heat(&mut chart, heat, x, y)?;
+    }
+
     for (index, (series, runs)) in figure.series.iter().zip(&layout.runs).enumerate() {
         let color = PALETTE[index % PALETTE.len()];
+        if let Style::Scatter { .. } = series.style {
+            let weights = &layout.weights[index];
+            let largest = weights.iter().copied().fold(0.0, f64::max);
+            for (&point, &w) in runs.iter().flatten().zip(weights) {
+                let share = if largest > 0.0 { w / largest } else { 1.0 };
+                // marker area in proportion to the weight, shade from light to full
+                let radius = (3.0 + 11.0 * share.sqrt()).round() as i32;
+                let fill = color.mix(0.3 + 0.7 * share).filled();
+                chart
+                    .draw_series(std::iter::once(Circle::new(point, radius, fill)))
+                    .map_err(|e| err(&e))?;
+            }
+            chart
+                .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+                .map_err(|e| err(&e))?
+                .label(series.label)
+                .legend(move |(lx, ly)| Circle::new((lx + 12, ly), 6, color.filled()));
+            continue;
+        }
         let style = color.stroke_width(2);
         for run in runs {
             if let [point] = run.as_slice() {
@@ -423,7 +519,7 @@ fn draw(path: &Path, figure: &Figure, layout: &Layout) -> Result<(), String> {
             .legend(move |(lx, ly)| PathElement::new(vec![(lx, ly), (lx + 24, ly)], style));
     }
 
-    if figure.series.len() > 1 {
+    if figure.series.len() + usize::from(figure.heat.is_some()) > 1 {
         chart
             .configure_series_labels()
             .position(legend_corner(&layout.runs, x, y))
@@ -435,6 +531,55 @@ fn draw(path: &Path, figure: &Figure, layout: &Layout) -> Result<(), String> {
     }
 
     root.present().map_err(|e| err(&e))?;
+    Ok(())
+}
+
+/// Colour of a heat map's shading.
+const HEAT: RGBColor = RGBColor(255, 140, 0);
+/// Columns of a heat map across the horizontal axis.
+const HEAT_BINS: usize = 40;
+
+/// Shades the plotting area in columns, darker where more of `heat`'s values fall, and adds
+/// its legend entry.
+fn draw_heat<DB: DrawingBackend>(
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    heat: &Heat,
+    x: Span,
+    y: Span,
+) -> Result<(), String> {
+    let err = |e: &dyn std::fmt::Display| e.to_string();
+    let mut counts = [0usize; HEAT_BINS];
+    for &v in heat.values {
+        if v.is_finite() && v >= x.lo && v <= x.hi {
+            let k = ((v - x.lo) / x.len() * HEAT_BINS as f64) as usize;
+            counts[k.min(HEAT_BINS - 1)] += 1;
+        }
+    }
+    let most = counts.iter().copied().max().unwrap_or(0);
+    if most > 0 {
+        for (k, &c) in counts.iter().enumerate().filter(|(_, &c)| c > 0) {
+            let width = x.len() / HEAT_BINS as f64;
+            let x0 = x.lo + width * k as f64;
+            let shade = HEAT.mix(0.08 + 0.62 * c as f64 / most as f64).filled();
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(x0, y.lo), (x0 + width, y.hi)],
+                    shade,
+                )))
+                .map_err(|e| err(&e))?;
+        }
+    }
+    chart
+        .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+        .map_err(|e| err(&e))?
+        .label(heat.label)
+        .legend(|(lx, ly)| {
+            Rectangle::new([(lx, ly - 6), (lx + 24, ly + 6)], HEAT.mix(0.5).filled())
+        });
     Ok(())
 }
 
@@ -494,18 +639,87 @@ mod tests {
                     label: "sin",
                     x: &t,
                     y: &a,
+                    style: Style::Line,
                 },
                 Series {
                     label: "cos",
                     x: &t,
                     y: &b,
+                    style: Style::Line,
                 },
             ],
             equal_aspect: false,
+            heat: None,
         };
         let out = TempPng::new("two");
         render_png(&out.0, &figure).unwrap();
         assert_png(&out.0);
+    }
+
+    #[test]
+    fn weighted_scatter_and_heat_render() {
+        let v = [28.0, 30.0, 32.0, 34.0];
+        let t = [70.0, 80.0, 90.0, 100.0];
+        let w = [0.1, 0.5, 0.0, 0.4];
+        let scatter = Figure {
+            title: "bins",
+            series: vec![Series {
+                label: "bins",
+                x: &v,
+                y: &t,
+                style: Style::Scatter { weights: Some(&w) },
+            }],
+            ..Default::default()
+        };
+        let layout = Layout::of(&scatter).unwrap();
+        // the zero-weight bin is not drawn and does not set the range
+        assert_eq!(layout.runs[0][0].len(), 3);
+        assert_eq!(layout.weights[0], vec![0.1, 0.5, 0.4]);
+        let out = TempPng::new("scatter");
+        render_png(&out.0, &scatter).unwrap();
+        assert_png(&out.0);
+
+        let j = grid(29, 0.05);
+        let eta: Vec<f64> = j.iter().map(|j| 0.85 - (j - 0.7).powi(2)).collect();
+        let flown: Vec<f64> = (0..500).map(|k| 0.6 + 0.2 * (k as f64 / 500.0)).collect();
+        let heat = Figure {
+            title: "efficiency",
+            series: vec![Series {
+                label: "eta",
+                x: &j,
+                y: &eta,
+                style: Style::Line,
+            }],
+            heat: Some(Heat {
+                label: "use",
+                values: &flown,
+            }),
+            ..Default::default()
+        };
+        let out = TempPng::new("heat");
+        render_png(&out.0, &heat).unwrap();
+        assert_png(&out.0);
+    }
+
+    #[test]
+    fn scatter_weights_must_match_and_leave_something_to_draw() {
+        static X: [f64; 2] = [1.0, 2.0];
+        let x = &X;
+        let figure = |w: &'static [f64]| Figure {
+            title: "w",
+            series: vec![Series {
+                label: "s",
+                x,
+                y: x,
+                style: Style::Scatter { weights: Some(w) },
+            }],
+            ..Default::default()
+        };
+        let out = TempPng::new("weights");
+        let e = render_png(&out.0, &figure(&[1.0])).unwrap_err();
+        assert!(e.contains("2 points but 1 weights"), "{e}");
+        let e = render_png(&out.0, &figure(&[0.0, f64::NAN])).unwrap_err();
+        assert!(e.contains("nothing to draw"), "{e}");
     }
 
     #[test]
@@ -518,6 +732,7 @@ mod tests {
                 label: "bad",
                 x: &x,
                 y: &y,
+                style: Style::Line,
             }],
             ..Figure::default()
         };
@@ -535,6 +750,7 @@ mod tests {
                 label: "short y",
                 x: &[1.0, 2.0, 3.0],
                 y: &[1.0, 2.0],
+                style: Style::Line,
             }],
             ..Figure::default()
         };
@@ -558,6 +774,7 @@ mod tests {
                 label: "hollow",
                 x: &[],
                 y: &[],
+                style: Style::Line,
             }],
             ..Figure::default()
         };
@@ -578,8 +795,10 @@ mod tests {
                 label: "track",
                 x: &x,
                 y: &y,
+                style: Style::Line,
             }],
             equal_aspect: true,
+            heat: None,
         };
         let out = TempPng::new("aspect");
         render_png(&out.0, &figure).unwrap();
@@ -617,14 +836,17 @@ mod tests {
                     label: "gappy",
                     x: &x,
                     y: &y,
+                    style: Style::Line,
                 },
                 Series {
                     label: "lone points",
                     x: &[5.0, f64::NAN, 50.0],
                     y: &[1.0, 2.0, 3.0],
+                    style: Style::Line,
                 },
             ],
             equal_aspect: false,
+            heat: None,
         };
         let out = TempPng::new("gaps");
         render_png(&out.0, &figure).unwrap();
@@ -645,8 +867,14 @@ mod tests {
         for (i, (x, y)) in cases.into_iter().enumerate() {
             let figure = Figure {
                 title: "extreme",
-                series: vec![Series { label: "s", x, y }],
+                series: vec![Series {
+                    label: "s",
+                    x,
+                    y,
+                    style: Style::Line,
+                }],
                 equal_aspect: i % 2 == 0,
+                heat: None,
                 ..Figure::default()
             };
             let result = render_png(&out.0, &figure);
@@ -668,6 +896,7 @@ mod tests {
                 label: "s",
                 x: &[0.0, 1.0],
                 y: &[0.0, 1.0],
+                style: Style::Line,
             }],
             ..Figure::default()
         };

@@ -462,6 +462,35 @@ mod combined {
         let ts = r.timeseries.as_ref().unwrap();
         assert!(ts.columns.iter().any(|c| c == "E_batt") && ts.rows.len() > 100);
         assert_eq!(m["CT_table"].as_array().unwrap().len(), 29);
+        // the figures' data: every sweep's path (Fig. 7), the final design's bins (Fig. 2) and
+        // its efficiency table against the grid (Fig. 12)
+        assert_eq!(r.sweep_timeseries.len(), 2);
+        assert_eq!(r.sweep_timeseries[1].rows.len(), ts.rows.len());
+        let list = |name: &str| -> Vec<f64> {
+            m[name]
+                .as_array()
+                .unwrap_or_else(|| panic!("{name}"))
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect()
+        };
+        let weights = list("bin_weights");
+        assert_eq!(weights.len(), list("bin_V").len());
+        assert!(
+            (weights.iter().sum::<f64>() - 1.0).abs() < 1e-9,
+            "{weights:?}"
+        );
+        assert_eq!(list("J_table").len(), 29);
+        assert!(list("J_table").windows(2).all(|w| w[1] > w[0]));
+        let eta = list("eta_table");
+        assert!(eta.iter().cloned().fold(0.0, f64::max) > 0.7, "{eta:?}");
+        // the propulsion design as one object
+        let p = &m["propulsion"];
+        assert_eq!(p["Kv"], m["Kv"]);
+        assert_eq!(p["chord"].as_array().unwrap().len(), 9);
+        for key in ["I0", "R0", "Rtip", "twist", "mass_kg"] {
+            assert!(!p[key].is_null(), "propulsion.{key} in {p}");
+        }
     }
 }
 

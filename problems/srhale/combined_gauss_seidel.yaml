@@ -48,6 +48,14 @@ driver:
     flight_time_gain_h: >-
       (end_of_day_energy_kwh - first_baseline_end_of_day_energy_kwh)/(night_power_w/1000)
     battery_mass_kg: battery_mass
+    # the final propulsion design, as one object
+    propulsion.Kv: Kv              # rad/s/V
+    propulsion.I0: I0              # A
+    propulsion.R0: R0              # ohm
+    propulsion.Rtip: Rtip          # m, the blade's tip radius
+    propulsion.chord: chord        # m, at the Table 4 stations (scaled with Rtip)
+    propulsion.twist: twist        # rad
+    propulsion.mass_kg: propulsion_mass
 subproblems:
   - name: battery
     problem: battery_sizing.yaml
@@ -88,6 +96,12 @@ subproblems:
       propulsion_mass: outputs.propulsion_mass
       propulsion_day_energy_mj: outputs.day_energy_mj
       bins_kept: outputs.bins.bins_kept
+      # for the bin map (Fig. 2) and the efficiency curve (Fig. 12)
+      bin_V: outputs.bins.V_bins
+      bin_thrust: outputs.bins.thrust_bins
+      bin_weights: outputs.bins.bin_weights
+      J_table: outputs.J_table
+      eta_table: outputs.eta_table
     derived:
       total_mass: "fixed_mass + battery_mass + propulsion_mass"
   - name: path
@@ -156,6 +170,21 @@ plots:
       y_label: "north, m", equal_aspect: true }
   - { file: speed_thrust.png, title: "Speed and thrust", x: time, x_scale: 2.77778e-4,
       y: [V, thrust], x_label: "local time, h", y_label: "V, m/s; thrust, N" }
+  # every sweep's path, as the paper's Fig. 7 draws its iterations
+  - { file: energy_iterations.png, title: "Total energy, every sweep (Fig. 7a)", x: time,
+      x_scale: 2.77778e-4, y: [E_total], y_scale: 2.77778e-7, each_iteration: true,
+      x_label: "local time, h", y_label: "total energy, kWh" }
+  - { file: state_of_charge_iterations.png, title: "State of charge, every sweep (Fig. 7b)",
+      x: time, x_scale: 2.77778e-4, y: [soc], each_iteration: true, x_label: "local time, h",
+      y_label: "state of charge" }
+  # the final design's operating points: its trajectory's (V, T) bins, by time share
+  - { file: bin_map.png, title: "(V, T) bins the final propeller is designed for (Fig. 2)",
+      kind: scatter, source: metrics, x: bin_V, y: [bin_thrust], weights: bin_weights,
+      x_label: "V, m/s", y_label: "total thrust, N" }
+  # the final design's efficiency, shaded where the final path flies it
+  - { file: propeller_efficiency.png, title: "Propeller efficiency against J, shaded by use (Fig. 12)",
+      source: metrics, x: J_table, y: [eta_table], heat: J, x_label: "advance ratio J",
+      y_label: "efficiency" }
 metadata:
   # one sweep of a 25-minute day: every scenario runs once (tests/srhale.rs runs two)
   quick_check: ["quantities.day_s=1500", "quantities.segments=100", "driver.max_iterations=1"]

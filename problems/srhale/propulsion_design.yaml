@@ -53,7 +53,7 @@ components:
     options: { sizing: true, rated: true }
     promotes: ["*"]
   - { name: structure, type: propulsion.blade_structure, nodes: 30, promotes: ["*"] }
-  - { name: table, type: propulsion.performance_table, promotes: [r, chord, twist, Rtip, CT_table, CP_table, eta_table] }
+  - { name: table, type: propulsion.performance_table, promotes: [r, chord, twist, Rtip, CT_table, CP_table, eta_table, J_table] }
   - name: design
     type: expr
     options:
@@ -123,7 +123,7 @@ constraints:
   tip_mach: { upper: 0.8 }
   current_margin: { lower: 0.0, ref: 10.0 }
   power_margin: { lower: 0.0, ref: 1000.0 }
-outputs: [propulsion_mass, R0, day_energy_mj, CT_table, CP_table, eta_table, P_propulsion, eta, J, CT, current, bins.bins_kept, bins.bin_weights, bins.V_bins, bins.thrust_bins]
+outputs: [propulsion_mass, R0, day_energy_mj, CT_table, CP_table, eta_table, J_table, P_propulsion, eta, J, CT, current, bins.bins_kept, bins.bin_weights, bins.V_bins, bins.thrust_bins]
 driver: { type: mdf }
 # sqp takes about 1,300 iterations (28 s) from Table 4, most of them at short steps; ipm with
 # its quasi-Newton Hessian (mdf has no exact second derivatives) does not converge here

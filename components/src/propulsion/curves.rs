@@ -117,6 +117,7 @@ struct TableHandles {
     ct: Output,
     cp: Output,
     eta: Output,
+    grid: Output,
 }
 
 /// CT(J), CP(J) and η(J) of a propeller design.
@@ -228,6 +229,9 @@ impl ExplicitComponent for PerformanceTable {
         let ct = table(io, "CT_table", "thrust coefficient at each J of the grid");
         let cp = table(io, "CP_table", "power coefficient at each J of the grid");
         let eta = table(io, "eta_table", "efficiency at each J of the grid");
+        // the grid itself, so that a report can draw the tables against it (no partials: it
+        // is the option's)
+        let grid = table(io, "J_table", "advance ratios of the grid");
         for out in [ct, cp, eta] {
             for i in [r, chord, twist, tip, omega, rho, mu, asound] {
                 io.declare_partials(out, i, Sparsity::Dense);
@@ -245,6 +249,7 @@ impl ExplicitComponent for PerformanceTable {
             ct,
             cp,
             eta,
+            grid,
         });
     }
 
@@ -279,6 +284,7 @@ impl ExplicitComponent for PerformanceTable {
             o[h.ct][k] = p.coefficients.ct;
             o[h.cp][k] = p.coefficients.cp;
             o[h.eta][k] = p.coefficients.eta;
+            o[h.grid][k] = S::constant(j);
         }
         Ok(())
     }

@@ -178,7 +178,9 @@ fn check_summary(
     names.extend(known.keys().map(|k| format!("first_{k}")));
     for (name, text) in &gs.summary {
         let at = format!("driver.summary.{name}");
-        let e = super::scenario::parse_formula(name, text).map_err(|m| SetupError::Invalid {
+        // a dotted name (an entry of a metrics object) is `a_b` to the later formulas
+        let flat = name.replace('.', "_");
+        let e = super::scenario::parse_formula(&flat, text).map_err(|m| SetupError::Invalid {
             location: map.locate(&at),
             component: None,
             message: m,
@@ -191,7 +193,7 @@ fn check_summary(
                 suggestions: suggest(n, names.iter().map(String::as_str)),
             });
         }
-        names.push(name.clone());
+        names.push(flat);
     }
     Ok(())
 }

@@ -362,6 +362,7 @@ pub(super) fn base_report(
         warnings: Vec::new(),
         duals: None,
         timeseries: None,
+        sweep_timeseries: Vec::new(),
     }
 }
 

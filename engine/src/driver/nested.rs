@@ -58,7 +58,7 @@ fn scalars(q: &Quantities) -> serde_json::Map<String, Value> {
 }
 
 /// Evaluates the summary formulas over the final quantities and the first sweep's (as
-/// `first_NAME`), in order, each seeing the ones before it. A formula that cannot be evaluated
+/// `first_NAME`), in order, each seeing the ones before it (a dotted name `a.b` as `a_b`). A formula that cannot be evaluated
 /// (a quantity the run never reached) is null, with the reason in the second list.
 fn summarize(
     formulas: &indexmap::IndexMap<String, String>,
@@ -72,16 +72,38 @@ fn summarize(
     let mut out = serde_json::Map::new();
     let mut errors = Vec::new();
     for (name, text) in formulas {
-        let value = super::scenario::parse_formula(name, text)
+        let flat = name.replace('.', "_");
+        let value = super::scenario::parse_formula(&flat, text)
             .and_then(|e| super::scenario::evaluate(&e, &q))
             .unwrap_or_else(|e| {
                 errors.push(format!("driver.summary.{name}: {e}"));
                 Value::Null
             });
-        q.insert(name.clone(), value.clone());
-        out.insert(name.clone(), value);
+        q.insert(flat, value.clone());
+        insert_dotted(&mut out, name, value);
     }
     (out, errors)
+}
+
+/// Inserts `value` at a dotted `name`, making the objects on the way (`a.b` is `{a: {b: …}}`);
+/// a plain value already where an object is needed is replaced by the object.
+fn insert_dotted(map: &mut serde_json::Map<String, Value>, name: &str, value: Value) {
+    match name.split_once('.') {
+        None => {
+            map.insert(name.to_string(), value);
+        }
+        Some((head, rest)) => {
+            let slot = map
+                .entry(head.to_string())
+                .or_insert_with(|| Value::Object(Default::default()));
+            if !slot.is_object() {
+                *slot = Value::Object(Default::default());
+            }
+            if let Value::Object(inner) = slot {
+                insert_dotted(inner, rest, value);
+            }
+        }
+    }
 }
 
 /// Runs the sweeps over the scenarios.
@@ -95,6 +117,7 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
     let mut model_evaluations = 0;
     let mut sweeps = 0;
     let mut timeseries: Option<TimeSeries> = None;
+    let mut sweep_timeseries = Vec::new();
     let mut scenario_metrics = serde_json::Map::new();
     if let Some(name) = &gs.timeseries_from {
         if !subs.iter().any(|s| &s.name == name) {
@@ -119,6 +142,8 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
         let mut records = Vec::new();
         let mut all_converged = true;
         let mut any_failed = false;
+        // the time series this sweep drew (the last wanted scenario's)
+        let mut this_sweep: Option<TimeSeries> = None;
         for sub in &subs {
             let Some(scenario) = &sub.scenario else {
                 continue;
@@ -151,8 +176,9 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
                         "wall_time_s": seconds,
                     }));
                     let wanted = gs.timeseries_from.as_ref().is_none_or(|n| n == &sub.name);
-                    if wanted && report.timeseries.is_some() {
-                        timeseries = report.timeseries.clone();
+                    if let (true, Some(t)) = (wanted, &report.timeseries) {
+                        timeseries = Some(t.clone());
+                        this_sweep = Some(t.clone());
                     }
                     scenario_metrics.insert(scenario.name.clone(), report.metrics);
                 }
@@ -170,6 +196,7 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
                 }
             }
         }
+        sweep_timeseries.extend(this_sweep);
         if first.is_none() {
             first = Some(q.clone());
         }
@@ -223,6 +250,7 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
     metrics.insert("scenarios".into(), Value::Object(scenario_metrics));
     report.metrics = Value::Object(metrics);
     report.timeseries = timeseries;
+    report.sweep_timeseries = sweep_timeseries;
     report
 }
 
@@ -242,5 +270,26 @@ mod tests {
         assert_eq!(change(&a, &b, &[]), 0.01);
         b.insert("new".into(), json!(1.0));
         assert_eq!(change(&a, &b, &[]), f64::INFINITY);
+    }
+
+    #[test]
+    fn dotted_summary_names_nest_into_objects() {
+        let mut q = Quantities::new();
+        q.insert("Kv".into(), json!(0.5));
+        q.insert("chord".into(), json!([0.1, 0.2]));
+        let formulas: indexmap::IndexMap<String, String> = [
+            ("propulsion.Kv", "Kv"),
+            ("propulsion.blade.chord", "chord"),
+            ("doubled", "2*propulsion_Kv"),
+        ]
+        .into_iter()
+        .map(|(a, b)| (a.to_string(), b.to_string()))
+        .collect();
+        let (out, errors) = summarize(&formulas, &q, None);
+        assert!(errors.is_empty(), "{errors:?}");
+        assert_eq!(
+            Value::Object(out),
+            json!({ "propulsion": { "Kv": 0.5, "blade": { "chord": [0.1, 0.2] } }, "doubled": 1 })
+        );
     }
 }

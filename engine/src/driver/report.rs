@@ -78,6 +78,10 @@ pub struct Report {
     /// to `timeseries.csv`).
     #[serde(skip)]
     pub timeseries: Option<TimeSeries>,
+    /// A fixed point over scenarios: the `timeseries_from` scenario's time series of every
+    /// sweep, in order, for plots drawn per iteration (not written to `report.json`).
+    #[serde(skip)]
+    pub sweep_timeseries: Vec<TimeSeries>,
 }
 
 /// A table over time: named columns, one row per node.

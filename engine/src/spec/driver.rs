@@ -203,7 +203,8 @@ pub struct GaussSeidelDriverSpec {
     pub timeseries_from: Option<String>,
     /// For scenarios: formulas evaluated once after the last sweep, over every quantity's final
     /// value and, as `first_NAME`, its value after the first sweep (a gain against the first
-    /// iteration's baseline, say). Their values join `metrics`.
+    /// iteration's baseline, say). Their values join `metrics`; a dotted name
+    /// (`propulsion.Kv`) puts its value in an object (`metrics.propulsion.Kv`).
     #[serde(default)]
     pub summary: indexmap::IndexMap<String, String>,
 }

@@ -22,7 +22,8 @@ pub use phase::{
     StateSpec, TranscriptionSpec,
 };
 pub use simulation::{
-    FlightModeSpec, FlightModesSpec, ModeSpec, PlotSpec, SimulationSpec, TransitionSpec,
+    FlightModeSpec, FlightModesSpec, ModeSpec, PlotKind, PlotSource, PlotSpec, SimulationSpec,
+    TransitionSpec,
 };
 pub use values::{ValueSpec, Values};
 

@@ -89,6 +89,48 @@ pub struct PlotSpec {
     /// The vertical columns are drawn times this (J to kWh: `y_scale: 2.7778e-7`).
     #[serde(default = "unit_scale")]
     pub y_scale: f64,
+    /// Curves (`line`, the default) or one marker per point (`scatter`).
+    #[serde(default)]
+    pub kind: PlotKind,
+    /// Where `x`, `y` and `weights` are read: the time series (the default), or lists in the
+    /// report's `metrics` (a scenario file's quantities, such as a design's tables).
+    #[serde(default)]
+    pub source: PlotSource,
+    /// A scatter plot's weights, from the same source: each marker's area and shade grow with
+    /// its weight, and a point of weight zero is not drawn (a bin map's dropped bins).
+    #[serde(default)]
+    pub weights: Option<String>,
+    /// A time-series column whose distribution along the horizontal axis shades the plot's
+    /// background (scaled by `x_scale` and `x_offset`): where the trajectory spends its time,
+    /// behind a curve of the design (efficiency against J under the J the path flies).
+    #[serde(default)]
+    pub heat: Option<String>,
+    /// A fixed point over scenarios: draw each `y` column from every sweep's time series, one
+    /// curve per sweep (the paper's Fig. 7), instead of from the last sweep's only.
+    #[serde(default)]
+    pub each_iteration: bool,
+}
+
+/// How a plot draws its points.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PlotKind {
+    /// Curves through the points, in order.
+    #[default]
+    Line,
+    /// One marker per point.
+    Scatter,
+}
+
+/// Where a plot reads its columns.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PlotSource {
+    /// The run's time series (`timeseries.csv`).
+    #[default]
+    Timeseries,
+    /// Lists in the report's `metrics`, by name (a dotted name reaches into objects).
+    Metrics,
 }
 
 fn unit_scale() -> f64 {
