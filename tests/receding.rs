@@ -322,6 +322,66 @@ optimizer: { type: ipm, tolerance: 1.0e-12 }
     assert!(why.contains("`u` is not held"), "{why}");
 }
 
+/// Several collocation elements per control step refine the dynamics while the held control
+/// keeps one value per step: on ẋ = u·x with Radau of order 1 (implicit Euler), four steps
+/// give x(1) = (4/3)⁴ = 3.1605 against e, and four elements in each give (16/15)¹⁶ = 2.8084.
+/// The chain of two-step horizons stitches the four nodes of each step, and the replay of the
+/// same four held values finds e both times.
+#[test]
+fn elements_per_step_refine_a_held_control_step() {
+    let text = |elements: usize| {
+        format!(
+            r#"
+name: growth
+phase:
+  transcription: {{ type: radau, segments: 4, order: 1, elements: {elements} }}
+  duration: 1.0
+  components:
+    - name: dynamics
+      type: expr
+      options: {{ exprs: ["xdot = u*x"] }}
+  states:
+    x: {{ rate: xdot, initial: 1.0, guess: [1.0, 3.0] }}
+  controls:
+    u: {{ hold: true, lower: 1.0, upper: 1.0, guess: [1.0] }}
+  objective: {{ final: x }}
+driver: {{ type: receding_horizon, horizon: 2, keep: 2, shift: 2, replay: {{ substeps: 50 }} }}
+optimizer: {{ type: ipm, tolerance: 1.0e-12 }}
+"#
+        )
+    };
+    let registry = solstice_components::registry();
+    let mut errors = Vec::new();
+    for (elements, exact) in [(1, (4.0f64 / 3.0).powi(4)), (4, (16.0f64 / 15.0).powi(16))] {
+        let mut p = solstice_engine::driver::Problem::from_text(
+            "growth.yaml",
+            &text(elements),
+            &[],
+            &registry,
+        )
+        .unwrap();
+        let r = p.run(&Default::default());
+        assert_eq!(r.status, "converged", "{}", r.message);
+        let x = &r.metrics["replay"]["states"]["x"];
+        let collocation = x["collocation"].as_f64().unwrap();
+        assert!((collocation - exact).abs() < 1e-8, "{elements}: {x}");
+        let replayed = x["replayed"].as_f64().unwrap();
+        assert!((replayed - std::f64::consts::E).abs() < 1e-9, "{x}");
+        assert_eq!(r.metrics["replay"]["steps"], 4);
+        assert_eq!(r.design_variables["u_segments"].len(), 4);
+        assert_eq!(r.design_variables["x"].len(), 4 * elements + 1);
+        errors.push(x["difference"].as_f64().unwrap().abs());
+    }
+    // first order: four times the elements, about a quarter of the error
+    assert!(errors[1] < 0.25 * errors[0], "{errors:?}");
+    // a segment of no elements is a clear error at its YAML location
+    let e = solstice_engine::driver::Problem::from_text("growth.yaml", &text(0), &[], &registry)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("elements") && e.contains("growth.yaml:4:"), "{e}");
+}
+
 /// A state that rides its bound ends a horizon a hair outside it (the interior point relaxes
 /// bounds by about 1e-8); the next horizon starts from it put back on the bound instead of
 /// failing to be posed. Here x = 1 runs down to its bound 0 and stays there.

@@ -27,7 +27,9 @@ fn nodes_per_step(t: &TranscriptionSpec) -> usize {
     match *t {
         TranscriptionSpec::Trapezoidal { .. } => 1,
         TranscriptionSpec::HermiteSimpson { .. } => 2,
-        TranscriptionSpec::Radau { order, .. } => order,
+        TranscriptionSpec::Radau {
+            order, elements, ..
+        } => order * elements,
     }
 }
 
@@ -35,7 +37,13 @@ fn with_segments(t: &TranscriptionSpec, segments: usize) -> TranscriptionSpec {
     match *t {
         TranscriptionSpec::Trapezoidal { .. } => TranscriptionSpec::Trapezoidal { segments },
         TranscriptionSpec::HermiteSimpson { .. } => TranscriptionSpec::HermiteSimpson { segments },
-        TranscriptionSpec::Radau { order, .. } => TranscriptionSpec::Radau { segments, order },
+        TranscriptionSpec::Radau {
+            order, elements, ..
+        } => TranscriptionSpec::Radau {
+            segments,
+            order,
+            elements,
+        },
     }
 }
 

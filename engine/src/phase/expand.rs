@@ -47,7 +47,11 @@ fn grid(t: &TranscriptionSpec, map: &SourceMap) -> Result<Grid, SetupError> {
         TranscriptionSpec::HermiteSimpson { segments } => {
             (segments, transcription::hermite_simpson(segments.max(1)))
         }
-        TranscriptionSpec::Radau { segments, order } => {
+        TranscriptionSpec::Radau {
+            segments,
+            order,
+            elements,
+        } => {
             if !(1..=12).contains(&order) {
                 return Err(bad(
                     map,
@@ -55,7 +59,19 @@ fn grid(t: &TranscriptionSpec, map: &SourceMap) -> Result<Grid, SetupError> {
                     format!("Radau order must be between 1 and 12, found {order}"),
                 ));
             }
-            (segments, transcription::radau(segments.max(1), order))
+            if elements == 0 {
+                return Err(bad(
+                    map,
+                    "phase.transcription.elements",
+                    "a segment needs at least one collocation element, found 0".into(),
+                ));
+            }
+            // the segments' elements side by side: a segment is `elements` equal elements,
+            // and the held controls (one value per segment) span them all
+            (
+                segments,
+                transcription::radau(segments.max(1) * elements, order),
+            )
         }
     };
     if segments == 0 {

@@ -56,16 +56,25 @@ pub enum TranscriptionSpec {
     },
     /// Legendre–Gauss–Radau (Radau IIA) collocation on finite elements.
     Radau {
-        /// Number of equal elements.
+        /// Number of equal segments (control steps: a held control takes one value in each).
         segments: usize,
         /// Collocation points per element (3 or more).
         #[serde(default = "default_order")]
         order: usize,
+        /// Collocation elements per segment (1 by default). More refine the dynamics inside a
+        /// control step while its held controls stay one value: the transcription then flies
+        /// what a fine integrator flies with the same piecewise-constant controls.
+        #[serde(default = "one_element")]
+        elements: usize,
     },
 }
 
 fn default_order() -> usize {
     3
+}
+
+fn one_element() -> usize {
+    1
 }
 
 /// A fixed or free duration.
