@@ -19,6 +19,9 @@ quantities:
   specific_energy_wh_kg: 300.0
   day_s: 86400.0               # the flown day, from sunrise
   segments: 5760               # its 15 s steps
+  # collocation elements in each 15 s step of the path, its controls held across them (the
+  # accuracy refinement; the README has what 2 changes and costs)
+  elements: 1
   # the trajectory the first propulsion design is for: the steady orbit at 383 kg, held all
   # day (propulsion_design.yaml's own default); the path replaces it
   design_nodes: 2
@@ -109,6 +112,7 @@ subproblems:
     set:
       phase.duration: day_s
       phase.transcription.segments: segments
+      phase.transcription.elements: elements
       inputs.mass: total_mass
       inputs.battery_mass: battery_mass
       inputs.CT_table: CT_table
