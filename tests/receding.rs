@@ -312,6 +312,32 @@ optimizer: { type: ipm, tolerance: 1.0e-12 }
     assert!((replayed - std::f64::consts::E).abs() < 1e-9, "{x}");
     assert!((x["difference"].as_f64().unwrap() - (replayed - collocation)).abs() < 1e-12);
     assert_eq!(r.metrics["replay"]["steps"], 4);
+    assert_eq!(x["accumulated_difference"], x["difference"]);
+
+    // restarted from the collocation at every step, each window is one step's error alone:
+    // x_k·(e^0.25 − 9/7) from x_k = (9/7)^k, summed
+    let restarted = text.replace("substeps: 50 }", "substeps: 50, restart_every: 1 }");
+    let mut p =
+        solstice_engine::driver::Problem::from_text("growth.yaml", &restarted, &[], &registry)
+            .unwrap();
+    let r = p.run(&Default::default());
+    assert_eq!(r.metrics["replay"]["restarts"], 3);
+    let x = &r.metrics["replay"]["states"]["x"];
+    let ratio = 1.125f64 / 0.875;
+    let windows: f64 = (0..4)
+        .map(|k| ratio.powi(k) * (0.25f64.exp() - ratio))
+        .sum();
+    let accumulated = x["accumulated_difference"].as_f64().unwrap();
+    assert!(
+        (accumulated - windows).abs() < 1e-9,
+        "{accumulated} against {windows}"
+    );
+    // the last window's end alone is the end difference
+    let last = x["difference"].as_f64().unwrap();
+    assert!(
+        (last - ratio.powi(3) * (0.25f64.exp() - ratio)).abs() < 1e-9,
+        "{last}"
+    );
 
     // a control that is not held per step has no replay, and says why
     let free = text.replace("hold: true, ", "");
@@ -379,7 +405,10 @@ optimizer: {{ type: ipm, tolerance: 1.0e-12 }}
         .err()
         .unwrap()
         .to_string();
-    assert!(e.contains("elements") && e.contains("growth.yaml:4:"), "{e}");
+    assert!(
+        e.contains("elements") && e.contains("growth.yaml:4:"),
+        "{e}"
+    );
 }
 
 /// A state that rides its bound ends a horizon a hair outside it (the interior point relaxes

@@ -432,6 +432,22 @@ fn replay_check(
             .collect();
         solve.push((output.clone(), control.clone(), means));
     }
+    // the collocation's states at the step boundaries, where a restarted replay starts again
+    let boundary_states: indexmap::IndexMap<String, Vec<f64>> = names
+        .iter()
+        .take(states)
+        .zip(stitched)
+        .map(|((name, _, _), column)| {
+            let at: Vec<f64> = (0..=flown)
+                .map(|b| column.get(b * per).copied().unwrap_or(f64::NAN))
+                .collect();
+            (name.clone(), at)
+        })
+        .collect();
+    let restarts = settings.restart_every.map(|every| super::replay::Restarts {
+        every,
+        states: &boundary_states,
+    });
     let replayed = match super::replay::replay(
         &problem.original,
         &problem.source,
@@ -439,6 +455,7 @@ fn replay_check(
         &schedule,
         &solve,
         substeps,
+        restarts,
     ) {
         Ok(r) => r,
         Err(e) => {
@@ -456,17 +473,25 @@ fn replay_check(
             });
         }
     };
+    // the end difference of each window between restarts, summed (the end difference itself
+    // without restarts)
     let compare = |replay: &[f64], at_boundary: &dyn Fn(usize) -> Option<f64>| {
         let mut largest = 0.0f64;
+        let mut accumulated = 0.0;
         let mut end = json!(null);
         for (k, &r) in replay.iter().enumerate() {
             if let Some(c) = at_boundary(k) {
                 largest = largest.max((r - c).abs());
+                if replayed.restarts.binary_search(&k).is_ok() {
+                    accumulated += r - c;
+                }
                 end = json!({"collocation": c, "replayed": r, "difference": r - c});
             }
         }
         if let Some(e) = end.as_object_mut() {
+            let last = e["difference"].as_f64().unwrap_or(f64::NAN);
             e.insert("max_abs_difference".into(), json!(largest));
+            e.insert("accumulated_difference".into(), json!(accumulated + last));
         }
         end
     };
@@ -488,6 +513,7 @@ fn replay_check(
     }
     json!({
         "substeps": substeps,
+        "restarts": replayed.restarts.len(),
         "steps": flown,
         "until_s": replayed.time.last(),
         "states": state_checks,

@@ -31,6 +31,19 @@ pub struct Replayed {
     pub states: IndexMap<String, Vec<f64>>,
     /// Each of the problem's `outputs` that the point model has, at the boundaries.
     pub outputs: IndexMap<String, Vec<f64>>,
+    /// The boundaries (step indices) where the replay started again from given states; the
+    /// values recorded there are the replayed ones, before the restart.
+    pub restarts: Vec<usize>,
+}
+
+/// Where a replay starts again: every `every` steps, from `states` (each state's values at
+/// every step boundary, by name).
+#[derive(Clone, Copy, Debug)]
+pub struct Restarts<'a> {
+    /// Steps between restarts.
+    pub every: usize,
+    /// Each state's values at the step boundaries, by name.
+    pub states: &'a IndexMap<String, Vec<f64>>,
 }
 
 /// Replays `schedule` (each control's value per step, by name; every control of the phase
@@ -38,6 +51,7 @@ pub struct Replayed {
 /// problem `spec`'s phase model at one node. `solve` frees controls instead: each entry is an
 /// output, the control solved so that the output follows its values (one per step), and those
 /// values (a battery's power left free so that the surplus follows the optimum's, say).
+/// With `restarts`, the states are set back to the given ones at every `every`-th boundary.
 pub fn replay(
     spec: &ProblemSpec,
     source: &SourceMap,
@@ -45,6 +59,7 @@ pub fn replay(
     schedule: &IndexMap<String, Vec<f64>>,
     solve: &[(String, String, Vec<f64>)],
     substeps: usize,
+    restarts: Option<Restarts>,
 ) -> Result<Replayed, String> {
     let phase = spec.phase.as_ref().ok_or("no phase to replay")?;
     let DurationSpec::Fixed(duration) = phase.duration else {
@@ -166,6 +181,19 @@ pub fn replay(
             s = marcher.advance(t, &s, h).map_err(|e| failure(t, e))?;
         }
         record(&marcher, &mut out, start + step);
+        if let Some(r) = restarts.filter(|r| r.every > 0 && (k + 1) % r.every == 0) {
+            if k + 1 < steps {
+                for (value, name) in s.iter_mut().zip(&state_names) {
+                    if let Some(&v) = r.states.get(name).and_then(|v| v.get(k + 1)) {
+                        *value = v;
+                    }
+                }
+                out.restarts.push(k + 1);
+                marcher
+                    .enter(marcher.mode, start + step, &s)
+                    .map_err(|e| failure(start + step, e))?;
+            }
+        }
     }
     Ok(out)
 }

@@ -276,6 +276,13 @@ pub struct ReplaySpec {
     /// mean, and the battery takes what the replayed flight really needs.
     #[serde(default)]
     pub solve: indexmap::IndexMap<String, String>,
+    /// Start the replay again from the collocation's states every this many steps. Open loop
+    /// over a whole day, a neutrally stable mode (an aircraft's heading and position) drifts
+    /// and takes the rest with it (the panels then face the sun differently); restarted, each
+    /// window measures the transcription alone, and `accumulated_difference` sums the
+    /// windows' end differences.
+    #[serde(default)]
+    pub restart_every: Option<usize>,
 }
 
 fn default_replay_substeps() -> usize {
