@@ -452,9 +452,17 @@ mod combined {
         let hours = m["flight_time_gain_h"].as_f64().unwrap();
         assert!((hours - (path - first_base) / (night / 1000.0)).abs() < 1e-9);
         assert!(m.get("summary_errors").is_none(), "{}", m["summary_errors"]);
-        // the replay flew the same controls: the morning's energy agrees to a fraction of 1 %
-        let replay = m["replay_error_percent"].as_f64().unwrap();
+        // the replay flew the same controls: restarted every 10 steps, the morning's energy
+        // agrees to a fraction of 1 % of the battery's capacity, and the error against the
+        // collected energy is the same difference on the other scale
+        let replay = m["replay_error_of_capacity_percent"].as_f64().unwrap();
         assert!(replay.abs() < 1.0, "{replay} %");
+        let difference = m["replayed_energy_difference_j"].as_f64().unwrap();
+        let solar = m["solar_energy_kwh"].as_f64().unwrap();
+        assert!(solar > 0.0 && solar < 1500.0 * 6.0 / 3600.0, "{solar} kWh in 25 minutes");
+        let of_day = m["replay_error_percent"].as_f64().unwrap();
+        assert!((of_day - 100.0 * difference / 3.6e6 / solar).abs() < 1e-9);
+        assert_eq!(r.metrics["scenarios"]["path"]["replay"]["restarts"], 9);
         assert!(m["flight_modes"]["stretches"]
             .as_array()
             .is_some_and(|s| !s.is_empty()));

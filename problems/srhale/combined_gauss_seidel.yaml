@@ -124,12 +124,18 @@ subproblems:
     results:
       end_of_day_energy_j: "last(finite(timeseries.E_total))"
       flown_until_s: metrics.flown_until_s
+      flown_from_s: "first(timeseries.time)"
       design_time: timeseries.time
       design_V: timeseries.V
       design_thrust: timeseries.thrust
       design_nodes: "len(timeseries.time)"
-      # the accuracy check: the same controls flown by RK4 (path_day.yaml's driver.replay)
-      replayed_energy_difference_j: metrics.replay.outputs.E_total.difference
+      # the accuracy check: the same controls flown by RK4 (path_day.yaml's driver.replay),
+      # restarted from the collocation every 10 steps, the windows' differences summed; and
+      # the open-loop difference of the whole day, which a heading drift dominates
+      replayed_energy_difference_j: metrics.replay.outputs.E_total.accumulated_difference
+      open_loop_energy_difference_j: metrics.replay.outputs.E_total.difference
+      # the panels' mean power over the nodes, for the day's collected energy
+      mean_solar_w: "mean(finite(timeseries.P_solar))"
       min_battery_j: "min(finite(timeseries.E_batt))"
       # the draw at the last flown node (the night orbit's), for the flight-time measure
       night_power_w: "last(finite(timeseries.P_battery))"
@@ -139,8 +145,12 @@ subproblems:
     derived:
       end_of_day_energy_kwh: "end_of_day_energy_j/3.6e6"
       min_battery_kwh: "min_battery_j/3.6e6"
-      # against the day's collected energy scale: the battery's capacity
-      replay_error_percent: "100*replayed_energy_difference_j/3.6e6/battery_capacity_kwh"
+      # the day's collected energy (about: a mean over the collocation nodes)
+      solar_energy_kwh: "mean_solar_w*(flown_until_s - flown_from_s)/3.6e6"
+      # the replay's error against the day's collected energy (the issue's 0.5 % rule) and
+      # against the battery's capacity
+      replay_error_percent: "100*replayed_energy_difference_j/3.6e6/solar_energy_kwh"
+      replay_error_of_capacity_percent: "100*replayed_energy_difference_j/3.6e6/battery_capacity_kwh"
   - name: baseline
     problem: baseline_day.yaml
     set:

@@ -5,12 +5,10 @@ description: >
   15 s steps, solved as a receding horizon of 75-step horizons, keeping 10 steps and shifting
   10, each warm-started from the last. The first horizon starts from the steady orbit at h_min
   with the battery at 20 %. Shorten it for a quick check with
-  `--set phase.duration=3000 --set phase.transcription.segments=200`. At this problem's mass
-  (425 kg, 125 kg of battery) the full day does not yet complete: 232 horizons converge (16.9 h
-  of flight, 10 min on this machine), and the one that starts at sunset fails in every attempt
-  of the fallback ladder; the run reports it there. Past it, the night could not be flown anyway:
-  the battery holds 121 MJ at sunset against about 240 MJ for 14.4 h at 4.6 kW, which is what
-  the combined battery and propulsion design has to fix.
+  `--set phase.duration=3000 --set phase.transcription.segments=200`. Standalone it flies the
+  Table 4 propeller at 425 kg; combined_gauss_seidel.yaml sets the sized battery, the designed
+  propeller and the total mass. The battery is an energy account with no lower bound, so a
+  design that cannot last the night ends below zero and says so.
 phase:
   transcription: { type: radau, segments: 5760, order: 3 }
   duration: 86400.0
@@ -108,13 +106,16 @@ flight_modes:
     - { name: charge }
 # the accuracy check: the held controls flown again by RK4 at 20 sub-steps per 15 s step, the
 # battery's power solved so that the surplus P_total follows the optimum's step means (the
-# battery takes whatever the replayed flight really needs); metrics.replay has the differences
+# battery takes whatever the replayed flight really needs), started again from the
+# collocation's states every 10 steps (a horizon's kept part: open loop over the day, the
+# heading drifts by a radian and the panels then face the sun differently);
+# metrics.replay has the differences, accumulated_difference the windows' sum
 driver:
   type: receding_horizon
   horizon: 75
   keep: 10
   shift: 10
-  replay: { substeps: 20, solve: { P_total: P_battery } }
+  replay: { substeps: 20, solve: { P_total: P_battery }, restart_every: 10 }
 # the adaptive barrier (IPOPT's quality function) halves the iterations of warm-started horizons
 # here: 1,203 against 2,480 over the first 56 minutes (16 horizons), 15.5 s against 28 s
 optimizer: { type: ipm, tolerance: 1.0e-8, max_iterations: 500, mu_strategy: adaptive }
