@@ -459,7 +459,10 @@ mod combined {
         assert!(replay.abs() < 1.0, "{replay} %");
         let difference = m["replayed_energy_difference_j"].as_f64().unwrap();
         let solar = m["solar_energy_kwh"].as_f64().unwrap();
-        assert!(solar > 0.0 && solar < 1500.0 * 6.0 / 3600.0, "{solar} kWh in 25 minutes");
+        assert!(
+            solar > 0.0 && solar < 1500.0 * 6.0 / 3600.0,
+            "{solar} kWh in 25 minutes"
+        );
         let of_day = m["replay_error_percent"].as_f64().unwrap();
         assert!((of_day - 100.0 * difference / 3.6e6 / solar).abs() < 1e-9);
         assert_eq!(r.metrics["scenarios"]["path"]["replay"]["restarts"], 9);
