@@ -381,6 +381,20 @@ fn metrics_list(metrics: &serde_json::Value, name: &str) -> Option<Vec<f64>> {
     }
 }
 
+/// A plot's column by name, from its source: the given time series or the report's metrics.
+fn plot_column(
+    p: &solstice_engine::spec::PlotSpec,
+    columns: &[String],
+    rows: &[Vec<f64>],
+    report: &Report,
+    name: &str,
+) -> Option<Vec<f64>> {
+    match p.source {
+        solstice_engine::spec::PlotSource::Timeseries => ts_column(columns, rows, name),
+        solstice_engine::spec::PlotSource::Metrics => metrics_list(&report.metrics, name),
+    }
+}
+
 /// The curves of one plot: label, x and y, scaled.
 type Curves = Vec<(String, Vec<f64>, Vec<f64>)>;
 
@@ -413,10 +427,7 @@ fn plot_curves(
         vec![(String::new(), columns, rows)]
     };
     for (sweep, cols, rows) in tables {
-        let fetch = |name: &str| match p.source {
-            PlotSource::Timeseries => ts_column(cols, rows, name),
-            PlotSource::Metrics => metrics_list(&report.metrics, name),
-        };
+        let fetch = |name: &str| plot_column(p, cols, rows, report, name);
         let what = match p.source {
             PlotSource::Timeseries => "time-series column",
             PlotSource::Metrics => "list in the metrics",
@@ -449,7 +460,7 @@ fn write_plots(
     report: &Report,
     dir: &std::path::Path,
 ) {
-    use solstice_engine::spec::{PlotKind, PlotSource};
+    use solstice_engine::spec::PlotKind;
     for p in plots {
         let path = dir.join(&p.file);
         let curves = plot_curves(p, columns, rows, report);
@@ -458,10 +469,7 @@ fn write_plots(
             continue;
         }
         let weights = p.weights.as_ref().and_then(|w| {
-            let v = match p.source {
-                PlotSource::Timeseries => ts_column(columns, rows, w),
-                PlotSource::Metrics => metrics_list(&report.metrics, w),
-            };
+            let v = plot_column(p, columns, rows, report, w);
             if v.is_none() {
                 eprintln!("plot {}: no weights `{w}`; markers drawn alike", p.file);
             }

@@ -176,9 +176,8 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
                         "wall_time_s": seconds,
                     }));
                     let wanted = gs.timeseries_from.as_ref().is_none_or(|n| n == &sub.name);
-                    if let (true, Some(t)) = (wanted, &report.timeseries) {
-                        timeseries = Some(t.clone());
-                        this_sweep = Some(t.clone());
+                    if wanted && report.timeseries.is_some() {
+                        this_sweep = report.timeseries.clone();
                     }
                     scenario_metrics.insert(scenario.name.clone(), report.metrics);
                 }
@@ -192,11 +191,19 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
                     }));
                     status = "failed";
                     message = format!("sweep {iteration}, scenario `{}`: {e}", scenario.name);
+                    // what this sweep flew before the failure is still the run's time series
+                    if let Some(t) = this_sweep.take() {
+                        timeseries = Some(t.clone());
+                        sweep_timeseries.push(t);
+                    }
                     break 'sweeps;
                 }
             }
         }
-        sweep_timeseries.extend(this_sweep);
+        if let Some(t) = this_sweep {
+            timeseries = Some(t.clone());
+            sweep_timeseries.push(t);
+        }
         if first.is_none() {
             first = Some(q.clone());
         }
