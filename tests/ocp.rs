@@ -155,3 +155,53 @@ fn a_floor_and_a_rate_penalty_shape_the_brachistochrone() {
     assert_eq!(trap.status, "converged");
     assert!((trap.objective.unwrap().value - j).abs() < 2e-3);
 }
+
+/// `step` instead of `segments`: the count follows the duration, also when `--set` changes the
+/// duration; a step that does not divide the duration, that disagrees with `segments`, or that
+/// meets a free duration is an error at `phase.transcription`.
+#[test]
+fn a_step_sets_the_segment_count_from_the_duration() {
+    let by_step = "phase.transcription={type: radau, step: 0.1, order: 3}";
+    let monolithic = "driver={type: monolithic}";
+    let count = common::run("ocp/regulator.yaml", &[monolithic]);
+    let step = common::run("ocp/regulator.yaml", &[monolithic, by_step]);
+    assert_eq!(step.status, "converged", "{}", step.message);
+    // 200 segments of 3 Radau nodes, plus the first node
+    assert_eq!(step.design_variables["x"].len(), 601);
+    let (a, b) = (
+        count.objective.unwrap().value,
+        step.objective.unwrap().value,
+    );
+    assert_eq!(a, b);
+    // a shorter phase at the same step: 100 segments
+    let short = common::run(
+        "ocp/regulator.yaml",
+        &[monolithic, by_step, "phase.duration=10.0"],
+    );
+    assert_eq!(short.design_variables["x"].len(), 301);
+
+    let error = |set: &[&str]| match common::load("ocp/regulator.yaml", set) {
+        Ok(_) => panic!("{set:?} was accepted"),
+        Err(e) => e.to_string(),
+    };
+    let e = error(&["phase.transcription={type: radau, step: 0.3, order: 3}"]);
+    assert!(
+        e.contains("not a whole number of 0.3 s steps") && e.contains("phase.transcription"),
+        "{e}"
+    );
+    let e = error(&["phase.transcription.step=0.2"]);
+    assert!(
+        e.contains("`segments: 200` and `step: 0.2` disagree") && e.contains("100 segments"),
+        "{e}"
+    );
+    let e = error(&["phase.transcription={type: radau, order: 3}"]);
+    assert!(e.contains("needs `segments: N`"), "{e}");
+    let e = common::load(
+        "ocp/brachistochrone.yaml",
+        &["phase.transcription={type: radau, step: 0.1}"],
+    )
+    .err()
+    .map(|e| e.to_string())
+    .unwrap_or_default();
+    assert!(e.contains("needs a fixed duration"), "{e}");
+}

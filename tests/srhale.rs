@@ -326,10 +326,7 @@ mod path {
     /// the dynamics at every node and starts from the steady orbit.
     #[test]
     fn a_short_receding_horizon_chain_stitches_a_flyable_path() {
-        let r = common::run(
-            "srhale/path_day.yaml",
-            &["phase.duration=1500", "phase.transcription.segments=100"],
-        );
+        let r = common::run("srhale/path_day.yaml", &["phase.duration=1500"]);
         assert_eq!(r.status, "converged", "{}", r.message);
         let horizons = r.metrics["horizons"].as_array().unwrap();
         assert_eq!(horizons.len(), 4);
@@ -365,13 +362,7 @@ mod combined {
         let charge = format!("phase.states.E_batt.initial={}", 0.2 * capacity);
         let orbit = common::run(
             "srhale/baseline_day.yaml",
-            &[
-                "phase.duration=35400",
-                "phase.transcription.segments=2360",
-                &mass,
-                &battery,
-                &charge,
-            ],
+            &["phase.duration=35400", &mass, &battery, &charge],
         );
         assert_eq!(orbit.status, "converged", "{}", orbit.message);
         let ts = orbit.timeseries.as_ref().unwrap();
@@ -385,13 +376,7 @@ mod combined {
         let smaller = format!("inputs.battery_mass={}", 0.98 * m);
         let early = common::run(
             "srhale/baseline_day.yaml",
-            &[
-                "phase.duration=35400",
-                "phase.transcription.segments=2360",
-                &mass,
-                &smaller,
-                &charge,
-            ],
+            &["phase.duration=35400", &mass, &smaller, &charge],
         );
         let modes = early.metrics.to_string();
         assert!(modes.contains("climb"), "{modes}");
@@ -407,7 +392,6 @@ mod combined {
             "srhale/combined_gauss_seidel.yaml",
             &[
                 "quantities.day_s=1500",
-                "quantities.segments=100",
                 "quantities.propulsion_iterations=150",
                 "driver.max_iterations=2",
             ],

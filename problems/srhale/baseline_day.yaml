@@ -7,7 +7,7 @@ description: >
   the thrust; the mass, battery and motor constants are path_day's. The orbit holds the steady
   orbit's angle of attack at this propulsion (the minimum-power orbit of steady_orbit.yaml).
 phase:
-  transcription: { type: trapezoidal, segments: 5760 }
+  transcription: { type: trapezoidal, step: 15.0 }
   duration: 86400.0
   # sunrise at 18,288 m (geometric zenith 90°), 7.27 h local standard time; see events.sunrise
   initial_time: 26160.0

@@ -25,7 +25,6 @@ subproblems:
     problem: baseline_day.yaml
     set:
       phase.duration: 35400.0                 # sunrise (7.27 h) to past sunset (16.9 h)
-      phase.transcription.segments: 2360      # 15 s steps
       inputs.mass: "fixed_mass + battery_mass + propulsion_mass"
       inputs.battery_mass: 1.0e6              # a battery that never fills: the orbit never climbs
       phase.states.E_batt.initial: "0.2*battery_mass*specific_energy_wh_kg*3600"

@@ -8,7 +8,7 @@ description: >
   radius, Kv, I0) go forward, the trajectory's speed and thrust come back for the next
   propulsion design, and the end-of-day energies come out. The total mass is fixed + battery +
   propulsion, one for one. As in the paper, the first sweep's propeller is designed for the
-  steady orbit. Shorten the day with `--set quantities.day_s=3000 --set quantities.segments=200`.
+  steady orbit. Shorten the day with `--set quantities.day_s=3000` (the steps stay 15 s).
 quantities:
   fixed_mass: 213.0            # kg, everything but battery and propulsion
   # kg, where the battery sizing starts: 4 × (6.16 kg of Table 4 blades, propeller_point.yaml,
@@ -17,8 +17,7 @@ quantities:
   propulsion_mass: 40.0
   battery_mass: 127.0          # kg, the paper's first iteration, where the sizing starts
   specific_energy_wh_kg: 300.0
-  day_s: 86400.0               # the flown day, from sunrise
-  segments: 5760               # its 15 s steps
+  day_s: 86400.0               # the flown day, from sunrise, at the files' 15 s steps
   # collocation elements in each 15 s step of the path, its controls held across them (the
   # accuracy refinement; the README has what 2 changes and costs)
   elements: 1
@@ -111,7 +110,6 @@ subproblems:
     problem: path_day.yaml
     set:
       phase.duration: day_s
-      phase.transcription.segments: segments
       phase.transcription.elements: elements
       inputs.mass: total_mass
       inputs.battery_mass: battery_mass
@@ -155,7 +153,6 @@ subproblems:
     problem: baseline_day.yaml
     set:
       phase.duration: day_s
-      phase.transcription.segments: segments
       inputs.mass: total_mass
       inputs.battery_mass: battery_mass
       inputs.CT_table: CT_table
@@ -201,4 +198,4 @@ plots:
       y_label: "efficiency" }
 metadata:
   # one sweep of a 25-minute day: every scenario runs once (tests/srhale.rs runs two)
-  quick_check: ["quantities.day_s=1500", "quantities.segments=100", "driver.max_iterations=1"]
+  quick_check: ["quantities.day_s=1500", "driver.max_iterations=1"]

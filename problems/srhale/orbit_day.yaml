@@ -12,7 +12,7 @@ description: >
   altitude. The battery starts at 20 % charge. Its energy is allowed below zero, as the day's
   shortfall, and the instant it empties is reported as the event `battery_empty`.
 phase:
-  transcription: { type: trapezoidal, segments: 5760 }
+  transcription: { type: trapezoidal, step: 15.0 }
   duration: 86400.0
   # sunrise at 18,288 m (geometric zenith 90°), 7.27 h local standard time; see events.sunrise
   initial_time: 26160.0

@@ -5,12 +5,12 @@ description: >
   15 s steps, solved as a receding horizon of 75-step horizons, keeping 10 steps and shifting
   10, each warm-started from the last. The first horizon starts from the steady orbit at h_min
   with the battery at 20 %. Shorten it for a quick check with
-  `--set phase.duration=3000 --set phase.transcription.segments=200`. Standalone it flies the
+  `--set phase.duration=3000` (the steps stay 15 s). Standalone it flies the
   Table 4 propeller at 425 kg; combined_gauss_seidel.yaml sets the sized battery, the designed
   propeller and the total mass. The battery is an energy account with no lower bound, so a
   design that cannot last the night ends below zero and says so.
 phase:
-  transcription: { type: radau, segments: 5760, order: 3 }
+  transcription: { type: radau, step: 15.0, order: 3 }
   duration: 86400.0
   # dawn at 18,288 m (geometric zenith 90°), 7.27 h local standard time
   initial_time: 26160.0
@@ -120,4 +120,4 @@ driver:
 # here: 1,203 against 2,480 over the first 56 minutes (16 horizons), 15.5 s against 28 s
 optimizer: { type: ipm, tolerance: 1.0e-8, max_iterations: 500, mu_strategy: adaptive }
 metadata:
-  quick_check: ["phase.duration=1500", "phase.transcription.segments=100"]
+  quick_check: ["phase.duration=1500"]

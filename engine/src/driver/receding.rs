@@ -33,28 +33,6 @@ fn nodes_per_step(t: &TranscriptionSpec) -> usize {
     }
 }
 
-fn with_segments(t: &TranscriptionSpec, segments: usize) -> TranscriptionSpec {
-    match *t {
-        TranscriptionSpec::Trapezoidal { .. } => TranscriptionSpec::Trapezoidal { segments },
-        TranscriptionSpec::HermiteSimpson { .. } => TranscriptionSpec::HermiteSimpson { segments },
-        TranscriptionSpec::Radau {
-            order, elements, ..
-        } => TranscriptionSpec::Radau {
-            segments,
-            order,
-            elements,
-        },
-    }
-}
-
-fn segments(t: &TranscriptionSpec) -> usize {
-    match *t {
-        TranscriptionSpec::Trapezoidal { segments }
-        | TranscriptionSpec::HermiteSimpson { segments }
-        | TranscriptionSpec::Radau { segments, .. } => segments,
-    }
-}
-
 /// One horizon's record.
 #[derive(Clone, Debug, serde::Serialize)]
 struct HorizonRecord {
@@ -83,7 +61,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             "the receding_horizon driver needs a fixed phase duration".into(),
         );
     };
-    let total = segments(&phase.transcription);
+    let total = phase.transcription.segments();
     if rh.horizon == 0 || rh.shift == 0 || rh.keep < rh.shift || rh.horizon < rh.keep {
         return fail(
             problem,
@@ -140,7 +118,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         let last = start + steps == total;
         let mut spec = problem.original.clone();
         let mut ph = phase.clone();
-        ph.transcription = with_segments(&phase.transcription, steps);
+        ph.transcription = phase.transcription.with_segments(steps);
         ph.duration = DurationSpec::Fixed(steps as f64 * step);
         ph.initial_time = phase.initial_time + start as f64 * step;
         for (k, s) in ph.states.values_mut().enumerate() {
@@ -575,7 +553,7 @@ fn simulated_tail(
         return Err("no phase".into());
     };
     let held = held_controls(ph, names, previous, None);
-    ph.transcription = with_segments(&ph.transcription, added);
+    ph.transcription = ph.transcription.with_segments(added);
     ph.duration = DurationSpec::Fixed(added as f64 * step);
     ph.initial_time = t0;
     for (k, s) in ph.states.values_mut().enumerate() {

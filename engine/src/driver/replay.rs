@@ -65,11 +65,7 @@ pub fn replay(
     let DurationSpec::Fixed(duration) = phase.duration else {
         return Err("the replay needs a fixed phase duration".into());
     };
-    let segments = match phase.transcription {
-        TranscriptionSpec::Trapezoidal { segments }
-        | TranscriptionSpec::HermiteSimpson { segments }
-        | TranscriptionSpec::Radau { segments, .. } => segments,
-    };
+    let segments = phase.transcription.segments();
     let steps = schedule.values().map(Vec::len).min().unwrap_or(0);
     if steps == 0 || steps > segments {
         return Err(format!(
@@ -98,7 +94,10 @@ pub fn replay(
     // the point model is what is integrated; the grid model is kept small
     let mut spec = spec.clone();
     if let Some(ph) = spec.phase.as_mut() {
-        ph.transcription = TranscriptionSpec::Trapezoidal { segments: 1 };
+        ph.transcription = TranscriptionSpec::Trapezoidal {
+            segments: 1,
+            step: None,
+        };
     }
     let mut modes = IndexMap::new();
     modes.insert(

@@ -32,25 +32,22 @@ fn bad(map: &SourceMap, path: &str, message: String) -> SetupError {
 }
 
 fn segment_count(t: &TranscriptionSpec) -> usize {
-    match *t {
-        TranscriptionSpec::Trapezoidal { segments }
-        | TranscriptionSpec::HermiteSimpson { segments }
-        | TranscriptionSpec::Radau { segments, .. } => segments.max(1),
-    }
+    t.segments().max(1)
 }
 
 fn grid(t: &TranscriptionSpec, map: &SourceMap) -> Result<Grid, SetupError> {
     let (segments, g) = match *t {
-        TranscriptionSpec::Trapezoidal { segments } => {
+        TranscriptionSpec::Trapezoidal { segments, .. } => {
             (segments, transcription::trapezoidal(segments.max(1)))
         }
-        TranscriptionSpec::HermiteSimpson { segments } => {
+        TranscriptionSpec::HermiteSimpson { segments, .. } => {
             (segments, transcription::hermite_simpson(segments.max(1)))
         }
         TranscriptionSpec::Radau {
             segments,
             order,
             elements,
+            ..
         } => {
             if !(1..=12).contains(&order) {
                 return Err(bad(
@@ -109,7 +106,16 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
     let Some(phase) = spec.phase.take() else {
         return Ok(None);
     };
-    let phase: PhaseSpec = phase;
+    let mut phase: PhaseSpec = phase;
+    // a spec built without the YAML loader may still carry its `step`
+    let duration = match phase.duration {
+        DurationSpec::Fixed(d) => Some(d),
+        DurationSpec::Free { .. } => None,
+    };
+    phase
+        .transcription
+        .resolve_step(duration)
+        .map_err(|(key, message)| bad(map, &format!("phase.transcription.{key}"), message))?;
     if phase.states.is_empty() {
         return Err(bad(
             map,

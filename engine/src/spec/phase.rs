@@ -46,18 +46,32 @@ pub struct PhaseSpec {
 pub enum TranscriptionSpec {
     /// Trapezoidal collocation.
     Trapezoidal {
-        /// Number of equal segments.
+        /// Number of equal segments (or give `step`).
+        #[serde(default)]
         segments: usize,
+        /// The segment length, s, instead of their number: the count follows the duration.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        step: Option<f64>,
     },
     /// Separated Hermite–Simpson collocation.
     HermiteSimpson {
-        /// Number of equal segments.
+        /// Number of equal segments (or give `step`).
+        #[serde(default)]
         segments: usize,
+        /// The segment length, s, instead of their number: the count follows the duration.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        step: Option<f64>,
     },
     /// Legendre–Gauss–Radau (Radau IIA) collocation on finite elements.
     Radau {
-        /// Number of equal segments (control steps: a held control takes one value in each).
+        /// Number of equal segments (control steps: a held control takes one value in each),
+        /// or give `step`.
+        #[serde(default)]
         segments: usize,
+        /// The segment length, s, instead of their number: the count follows the duration, so
+        /// that `--set phase.duration=…` shortens the day at the same step.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        step: Option<f64>,
         /// Collocation points per element (3 or more).
         #[serde(default = "default_order")]
         order: usize,
@@ -67,6 +81,88 @@ pub enum TranscriptionSpec {
         #[serde(default = "one_element")]
         elements: usize,
     },
+}
+
+impl TranscriptionSpec {
+    /// The number of segments (control steps).
+    pub fn segments(&self) -> usize {
+        match *self {
+            TranscriptionSpec::Trapezoidal { segments, .. }
+            | TranscriptionSpec::HermiteSimpson { segments, .. }
+            | TranscriptionSpec::Radau { segments, .. } => segments,
+        }
+    }
+
+    /// The same transcription on `n` segments (and no `step`).
+    pub fn with_segments(&self, n: usize) -> Self {
+        let mut t = self.clone();
+        match &mut t {
+            TranscriptionSpec::Trapezoidal { segments, step }
+            | TranscriptionSpec::HermiteSimpson { segments, step }
+            | TranscriptionSpec::Radau { segments, step, .. } => {
+                *segments = n;
+                *step = None;
+            }
+        }
+        t
+    }
+
+    /// Turns a `step` into the segment count for a phase of `duration` s (`None` when the
+    /// duration is free). On an error, the offending key (`segments` or `step`) and what is
+    /// wrong.
+    pub fn resolve_step(&mut self, duration: Option<f64>) -> Result<(), (&'static str, String)> {
+        let (segments, step) = match self {
+            TranscriptionSpec::Trapezoidal { segments, step }
+            | TranscriptionSpec::HermiteSimpson { segments, step }
+            | TranscriptionSpec::Radau { segments, step, .. } => (segments, step),
+        };
+        let Some(h) = *step else {
+            if *segments == 0 {
+                return Err((
+                    "segments",
+                    "the transcription needs `segments: N` (a positive count) or `step: seconds`"
+                        .into(),
+                ));
+            }
+            return Ok(());
+        };
+        let Some(d) = duration else {
+            return Err((
+                "step",
+                "`step` needs a fixed duration; with a free duration give `segments`".into(),
+            ));
+        };
+        if !(h.is_finite() && h > 0.0) {
+            return Err((
+                "step",
+                format!("a step must be a positive number of seconds, found {h}"),
+            ));
+        }
+        let n = (d / h).round();
+        if n < 1.0 || (n * h - d).abs() > 1e-9 * d.abs().max(1.0) {
+            return Err((
+                "step",
+                format!(
+                    "the duration {d} s is not a whole number of {h} s steps ({:.4}); \
+                     change the duration or the step",
+                    d / h
+                ),
+            ));
+        }
+        let n = n as usize;
+        if *segments != 0 && *segments != n {
+            return Err((
+                "segments",
+                format!(
+                    "`segments: {segments}` and `step: {h}` disagree: {d} s at {h} s is {n} \
+                     segments; give one of the two"
+                ),
+            ));
+        }
+        *segments = n;
+        *step = None;
+        Ok(())
+    }
 }
 
 fn default_order() -> usize {

@@ -27,7 +27,7 @@ pub use plan::SimulationPlan;
 
 use super::report::{Report, TimeSeries};
 use super::{Problem, RunOptions};
-use crate::spec::{DurationSpec, SimulateDriverSpec, TranscriptionSpec};
+use crate::spec::{DurationSpec, SimulateDriverSpec};
 use march::{Interrupt, Marcher};
 use serde_json::json;
 
@@ -291,11 +291,7 @@ fn write_into_phase(problem: &mut Problem, columns: &[String], rows: &[Vec<f64>]
     let Some(phase) = problem.original.phase.clone() else {
         return;
     };
-    let segments = match phase.transcription {
-        TranscriptionSpec::Trapezoidal { segments }
-        | TranscriptionSpec::HermiteSimpson { segments }
-        | TranscriptionSpec::Radau { segments, .. } => segments.max(1),
-    };
+    let segments = phase.transcription.segments().max(1);
     let nodes = rows.len();
     let per = (nodes - 1) / segments;
     let core = &mut problem.model.core;
