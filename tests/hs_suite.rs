@@ -75,3 +75,23 @@ fn hock_schittkowski_suite() {
     assert!(sqp_ok * 10 >= n * 8, "sqp solved {sqp_ok} of {n}");
     assert!(ipm_ok * 10 >= n * 9, "ipm solved {ipm_ok} of {n}");
 }
+
+/// HS027 and HS046 are where a stale BFGS model made `sqp` crawl along a curved equality at a
+/// thousandth of each QP step until the 200-iteration limit (HS027 ended at 4.30e-2 against the
+/// published 4e-2). The curvature model is now started over after a run of heavily cut steps,
+/// and both reach the optimum well inside the limit.
+#[test]
+fn sqp_does_not_crawl_along_curved_constraints() {
+    for (rel, limit) in [("hs/hs027.yaml", 60), ("hs/hs046.yaml", 100)] {
+        let optimum = common::load(rel, &[])
+            .unwrap()
+            .spec
+            .metadata
+            .known_optimum
+            .unwrap();
+        let r = common::run(rel, &[]);
+        let f = r.objective.map_or(f64::NAN, |o| o.value);
+        assert!(close(f, optimum), "{rel}: {f} against {optimum}");
+        assert!(r.iterations <= limit, "{rel}: {} iterations", r.iterations);
+    }
+}

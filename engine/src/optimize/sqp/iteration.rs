@@ -11,6 +11,10 @@ use crate::optimize::{IterationRecord, Point, Status, StepOutcome};
 const DENSE_QP_LIMIT: usize = 200;
 /// Elastic-mode penalty, relative to `max(1, ‖∇f̃‖∞)`.
 const ELASTIC_PENALTY: f64 = 1e4;
+/// A step length under which the accepted step counts as heavily cut.
+const SHORT_STEP: f64 = 0.02;
+/// Heavily cut steps in a row after which the BFGS model is started over.
+const SHORT_RUN: usize = 5;
 /// Relative reduction of the linearized violation under which an elastic step is "no progress".
 const NO_PROGRESS: f64 = 1e-6;
 
@@ -284,7 +288,20 @@ impl State {
             .problem
             .lagrangian_gradient(&accepted.derivatives, &lambda);
         let y: Vec<f64> = new.iter().zip(&old).map(|(a, b)| a - b).collect();
-        self.bfgs.update(&s, &y);
+        // A run of heavily cut steps means the curvature model sends the QP far past where the
+        // functions agree with it: the iterates then crawl along curved constraints at a
+        // thousandth of a step. Start the model over rather than crawl.
+        if accepted.alpha < SHORT_STEP {
+            self.short_steps += 1;
+        } else {
+            self.short_steps = 0;
+        }
+        if self.short_steps >= SHORT_RUN {
+            self.bfgs.reset();
+            self.short_steps = 0;
+        } else {
+            self.bfgs.update(&s, &y);
+        }
         let change = accepted.values.fs - self.current.fs;
         let alpha = accepted.alpha;
         let optimality =

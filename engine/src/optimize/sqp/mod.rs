@@ -56,6 +56,8 @@ struct State {
     lambda: Vec<f64>,
     best: Point,
     iteration: usize,
+    /// Consecutive iterations whose accepted step was cut to a small fraction of the QP's.
+    short_steps: usize,
 }
 
 impl Sqp {
@@ -123,6 +125,7 @@ impl Optimizer for Sqp {
             mu_provisional: false,
             lambda,
             iteration: 0,
+            short_steps: 0,
             current,
             derivatives,
             problem,
