@@ -125,7 +125,8 @@ constraints:
   power_margin: { lower: 0.0, ref: 1000.0 }
 outputs: [propulsion_mass, R0, day_energy_mj, CT_table, CP_table, eta_table, J_table, P_propulsion, eta, J, CT, current, bins.bins_kept, bins.bin_weights, bins.V_bins, bins.thrust_bins]
 driver: { type: mdf }
-# sqp takes about 800 iterations (15 s) from Table 4 (1,320 and 35 s before it restarted its
-# curvature model after runs of heavily cut steps); ipm with
+# sqp takes about 700 iterations (16 s) from Table 4 (1,320 and 35 s with `bfgs_restart: 0`,
+# when its curvature model is never started over and the iterates crawl at 1e-3 of each step;
+# a 21-bin design from a full-day path: 3,000 iterations, not converged, against 14 s); ipm with
 # its quasi-Newton Hessian (mdf has no exact second derivatives) does not converge here
 optimizer: { type: sqp, tolerance: 1.0e-8, max_iterations: 3000 }

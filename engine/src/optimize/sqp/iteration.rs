@@ -13,8 +13,6 @@ const DENSE_QP_LIMIT: usize = 200;
 const ELASTIC_PENALTY: f64 = 1e4;
 /// A step length under which the accepted step counts as heavily cut.
 const SHORT_STEP: f64 = 0.02;
-/// Heavily cut steps in a row after which the BFGS model is started over.
-const SHORT_RUN: usize = 5;
 /// Relative reduction of the linearized violation under which an elastic step is "no progress".
 const NO_PROGRESS: f64 = 1e-6;
 
@@ -296,7 +294,7 @@ impl State {
         } else {
             self.short_steps = 0;
         }
-        if self.short_steps >= SHORT_RUN {
+        if settings.bfgs_restart > 0 && self.short_steps >= settings.bfgs_restart {
             self.bfgs.reset();
             self.short_steps = 0;
         } else {

@@ -18,6 +18,10 @@ pub struct SqpSettings {
     pub armijo: f64,
     /// Powell damping threshold of the BFGS update, in [0, 1).
     pub bfgs_damping: f64,
+    /// Accepted steps in a row cut below 2 % of the QP step after which the BFGS model starts
+    /// over from the identity (0: never). A stale model on curved constraints otherwise makes
+    /// the iterates crawl at a thousandth of each step.
+    pub bfgs_restart: usize,
     /// Whether the caller should print the iteration table (stored, not used by the optimizer).
     pub print: bool,
     /// QP subproblem solver: `auto` (dense active set up to 200 variables, Clarabel beyond and
@@ -50,6 +54,7 @@ impl Default for SqpSettings {
             max_line_search: 20,
             armijo: 1e-4,
             bfgs_damping: 0.2,
+            bfgs_restart: 10,
             print: true,
             qp_solver: QpSolver::Auto,
         }
@@ -102,6 +107,7 @@ mod tests {
         assert_eq!(s.max_iterations, 100);
         assert_eq!(s.tolerance, 1e-8);
         assert_eq!(s.max_line_search, 20);
+        assert_eq!(s.bfgs_restart, 10);
         assert!(s.print);
         assert!(s.validate().is_ok());
     }
