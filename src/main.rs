@@ -1,6 +1,8 @@
 //! `solstice`: run, check and inspect MDO problems written in YAML.
 
+mod figures;
 mod plot;
+mod plot3d;
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
@@ -178,7 +180,7 @@ fn real_main() -> Result<ExitCode> {
                 });
                 std::fs::write(&ts, csv).with_context(|| format!("writing {}", ts.display()))?;
                 println!("table: {}", ts.display());
-                write_plots(&problem.spec.plots, &columns, &rows, &report, &dir);
+                figures::write_plots(&problem.spec.plots, &columns, &rows, &report, &dir);
             }
             Ok(if report.status == "converged" {
                 ExitCode::SUCCESS
@@ -356,172 +358,6 @@ fn check_problem_partials(
     Ok(ok)
 }
 
-/// A time-series column by name.
-fn ts_column(columns: &[String], rows: &[Vec<f64>], name: &str) -> Option<Vec<f64>> {
-    let k = columns.iter().position(|c| c == name)?;
-    Some(rows.iter().map(|r| r[k]).collect())
-}
-
-/// A list (or a number) in the report's metrics, by a dotted name; null entries are NaN.
-fn metrics_list(metrics: &serde_json::Value, name: &str) -> Option<Vec<f64>> {
-    let mut v = metrics;
-    for part in name.split('.') {
-        v = v.get(part)?;
-    }
-    match v {
-        serde_json::Value::Number(n) => n.as_f64().map(|x| vec![x]),
-        serde_json::Value::Array(items) => items
-            .iter()
-            .map(|e| match e {
-                serde_json::Value::Null => Some(f64::NAN),
-                e => e.as_f64(),
-            })
-            .collect(),
-        _ => None,
-    }
-}
-
-/// A plot's column by name, from its source: the given time series or the report's metrics.
-fn plot_column(
-    p: &solstice_engine::spec::PlotSpec,
-    columns: &[String],
-    rows: &[Vec<f64>],
-    report: &Report,
-    name: &str,
-) -> Option<Vec<f64>> {
-    match p.source {
-        solstice_engine::spec::PlotSource::Timeseries => ts_column(columns, rows, name),
-        solstice_engine::spec::PlotSource::Metrics => metrics_list(&report.metrics, name),
-    }
-}
-
-/// The curves of one plot: label, x and y, scaled.
-type Curves = Vec<(String, Vec<f64>, Vec<f64>)>;
-
-/// A time series to draw from: its label (the sweep's, or empty), columns and rows.
-type Table<'a> = (String, &'a [String], &'a [Vec<f64>]);
-
-/// Reads a plot's curves from its source; a missing column is reported and left out.
-fn plot_curves(
-    p: &solstice_engine::spec::PlotSpec,
-    columns: &[String],
-    rows: &[Vec<f64>],
-    report: &Report,
-) -> Curves {
-    use solstice_engine::spec::PlotSource;
-    let scale_x =
-        |v: Vec<f64>| -> Vec<f64> { v.iter().map(|v| p.x_scale * v + p.x_offset).collect() };
-    let scale_y = |v: Vec<f64>| -> Vec<f64> { v.iter().map(|v| v * p.y_scale).collect() };
-    let missing = |what: &str, name: &str| {
-        eprintln!("plot {}: no {what} `{name}`; left out", p.file);
-    };
-    let mut curves = Vec::new();
-    let tables: Vec<Table> = if p.each_iteration {
-        report
-            .sweep_timeseries
-            .iter()
-            .enumerate()
-            .map(|(k, t)| (format!("sweep {}", k + 1), &t.columns[..], &t.rows[..]))
-            .collect()
-    } else {
-        vec![(String::new(), columns, rows)]
-    };
-    for (sweep, cols, rows) in tables {
-        let fetch = |name: &str| plot_column(p, cols, rows, report, name);
-        let what = match p.source {
-            PlotSource::Timeseries => "time-series column",
-            PlotSource::Metrics => "list in the metrics",
-        };
-        let Some(x) = fetch(&p.x) else {
-            missing(what, &p.x);
-            continue;
-        };
-        let x = scale_x(x);
-        for n in &p.y {
-            let Some(y) = fetch(n) else {
-                missing(what, n);
-                continue;
-            };
-            let label = match (sweep.is_empty(), p.y.len()) {
-                (true, _) => n.clone(),
-                (false, 1) => sweep.clone(),
-                (false, _) => format!("{n}, {sweep}"),
-            };
-            curves.push((label, x.clone(), scale_y(y)));
-        }
-    }
-    curves
-}
-
-fn write_plots(
-    plots: &[solstice_engine::spec::PlotSpec],
-    columns: &[String],
-    rows: &[Vec<f64>],
-    report: &Report,
-    dir: &std::path::Path,
-) {
-    use solstice_engine::spec::PlotKind;
-    for p in plots {
-        let path = dir.join(&p.file);
-        let curves = plot_curves(p, columns, rows, report);
-        if curves.is_empty() {
-            eprintln!("plot {}: none of its columns were found; not drawn", p.file);
-            continue;
-        }
-        let weights = p.weights.as_ref().and_then(|w| {
-            let v = plot_column(p, columns, rows, report, w);
-            if v.is_none() {
-                eprintln!("plot {}: no weights `{w}`; markers drawn alike", p.file);
-            }
-            v
-        });
-        let heat = p.heat.as_ref().and_then(|h| {
-            let v = ts_column(columns, rows, h);
-            if v.is_none() {
-                eprintln!(
-                    "plot {}: no time-series column `{h}` for the shading",
-                    p.file
-                );
-            }
-            v.map(|v| {
-                v.iter()
-                    .map(|v| p.x_scale * v + p.x_offset)
-                    .collect::<Vec<_>>()
-            })
-        });
-        let heat_label = format!("time at this {} (shade)", p.heat.as_deref().unwrap_or(""));
-        let style = match p.kind {
-            PlotKind::Line => plot::Style::Line,
-            PlotKind::Scatter => plot::Style::Scatter {
-                weights: weights.as_deref(),
-            },
-        };
-        let joined = p.y.join(", ");
-        let figure = plot::Figure {
-            title: if p.title.is_empty() {
-                &p.file
-            } else {
-                &p.title
-            },
-            x_label: p.x_label.as_deref().unwrap_or(&p.x),
-            y_label: p.y_label.as_deref().unwrap_or(&joined),
-            series: curves
-                .iter()
-                .map(|(label, x, y)| plot::Series { label, x, y, style })
-                .collect(),
-            equal_aspect: p.equal_aspect,
-            heat: heat.as_deref().map(|values| plot::Heat {
-                label: &heat_label,
-                values,
-            }),
-        };
-        match plot::render_png(&path, &figure) {
-            Ok(()) => println!("plot: {}", path.display()),
-            Err(e) => eprintln!("plot {}: {e}", p.file),
-        }
-    }
-}
-
 /// A vector for the summary: whole when short, else its ends.
 fn brief(v: &[f64]) -> String {
     if v.len() <= 6 {
@@ -560,21 +396,4 @@ fn print_summary(r: &Report) {
         r.counts.linearizations,
         r.wall_time_s * 1e3
     );
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use serde_json::json;
-
-    #[test]
-    fn metrics_lists_are_read_by_dotted_name() {
-        let m = json!({ "a": [1.0, null, 3.0], "b": { "c": 2.5 }, "s": "text" });
-        let a = metrics_list(&m, "a").unwrap();
-        assert_eq!(a[0], 1.0);
-        assert!(a[1].is_nan());
-        assert_eq!(metrics_list(&m, "b.c"), Some(vec![2.5]));
-        assert_eq!(metrics_list(&m, "b.d"), None);
-        assert_eq!(metrics_list(&m, "s"), None);
-    }
 }

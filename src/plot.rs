@@ -23,9 +23,9 @@ use std::sync::OnceLock;
 use plotters::prelude::*;
 
 /// Width of every rendered image, in pixels.
-const WIDTH: u32 = 1000;
+pub(crate) const WIDTH: u32 = 1000;
 /// Height of every rendered image, in pixels.
-const HEIGHT: u32 = 640;
+pub(crate) const HEIGHT: u32 = 640;
 /// Share of the data span added on each side of an axis.
 const MARGIN: f64 = 0.04;
 /// Largest axis bound we hand to plotters. Going by its source, the tick
@@ -34,7 +34,7 @@ const MARGIN: f64 = 0.04;
 const MAX_ABS: f64 = 1e300;
 /// Font family name under which the bundled font is registered. Every text
 /// style below uses this name, and plotters' own defaults use it too.
-const FAMILY: &str = "sans-serif";
+pub(crate) const FAMILY: &str = "sans-serif";
 
 static FONT_BYTES: &[u8] = include_bytes!(concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -42,7 +42,7 @@ static FONT_BYTES: &[u8] = include_bytes!(concat!(
 ));
 
 /// Distinct line colours, used in turn (they repeat after ten series).
-const PALETTE: [RGBColor; 10] = [
+pub(crate) const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -148,7 +148,7 @@ pub fn render_png(path: &Path, figure: &Figure) -> Result<(), String> {
 }
 
 /// Registers the bundled font with plotters exactly once per process.
-fn ensure_font() -> Result<(), String> {
+pub(crate) fn ensure_font() -> Result<(), String> {
     static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();
     REGISTERED
         .get_or_init(|| {
@@ -392,7 +392,7 @@ fn legend_corner(runs: &[Vec<Vec<(f64, f64)>>], x: Span, y: Span) -> SeriesLabel
 
 /// Formats a tick value on an axis whose visible length is `span`, with
 /// just enough digits to tell neighbouring ticks apart.
-fn tick_label(v: f64, span: f64) -> String {
+pub(crate) fn tick_label(v: f64, span: f64) -> String {
     // Ticks come from float arithmetic, so "zero" may be 1e-17 or -0.0.
     if v.abs() <= span * 1e-9 {
         return "0".to_string();

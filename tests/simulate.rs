@@ -147,6 +147,42 @@ fn a_plot_of_an_unknown_column_suggests() {
     assert!(e.contains("did you mean `x`"), "{e}");
 }
 
+/// A 3-D path needs its vertical column and one path; `z` is only for one; splitting by mode
+/// needs modes (a simulation has them, an optimization without `flight_modes` does not).
+#[test]
+fn a_bad_3d_or_by_mode_plot_is_located() {
+    let error = |plot: &str, text: &str| {
+        let text = format!("{text}plots:\n  - {{ file: tank.png, {plot} }}\n");
+        common::from_text(&text).unwrap_err().to_string()
+    };
+    let e = error("kind: path3d, x: time, y: [x]", TANK);
+    assert!(
+        e.contains("plots[0].kind") && e.contains("needs `z`"),
+        "{e}"
+    );
+    let e = error("kind: path3d, x: time, y: [x, u], z: x", TANK);
+    assert!(e.contains("plots[0].y") && e.contains("one column"), "{e}");
+    let e = error("x: time, y: [x], z: x", TANK);
+    assert!(e.contains("plots[0].z") && e.contains("path3d"), "{e}");
+    let e = error("kind: path3d, x: time, y: [x], z: xx", TANK);
+    assert!(
+        e.contains("plots[0].z") && e.contains("did you mean `x`"),
+        "{e}"
+    );
+    // the simulation's modes split the curves; without a simulation there is nothing to split by
+    let text = format!("{TANK}plots:\n  - {{ file: tank.png, x: time, y: [x], by_mode: true }}\n");
+    assert!(common::from_text(&text).is_ok());
+    let optimization = format!(
+        "{}driver: {{ type: monolithic }}\n",
+        TANK.split("simulation:").next().unwrap()
+    );
+    let e = error("x: time, y: [x], by_mode: true", &optimization);
+    assert!(
+        e.contains("plots[0].by_mode") && e.contains("flight modes"),
+        "{e}"
+    );
+}
+
 #[test]
 fn the_simulate_driver_without_a_simulation_section_fails_with_its_shape() {
     let text =

@@ -267,6 +267,8 @@ fn orbit_day_writes_its_plots() {
         "state_of_charge.png",
         "energy.png",
         "ground_track.png",
+        "ground_track_modes.png",
+        "path_3d.png",
     ] {
         let bytes = std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
         assert!(

@@ -179,6 +179,12 @@ plots:
       y_scale: 1.0e-3, x_label: "local time, h", y_label: "altitude, km" }
   - { file: ground_track.png, title: "Ground track (Fig. 6)", x: y, y: [x], x_label: "east, m",
       y_label: "north, m", equal_aspect: true }
+  # each flight mode's ground track and path in the air (the paper's Fig. 6)
+  - { file: ground_track_modes.png, title: "Ground track by flight mode (Fig. 6)", x: y, y: [x],
+      by_mode: true, x_label: "east, m", y_label: "north, m", equal_aspect: true }
+  - { file: path_3d.png, title: "The day's path by flight mode (Fig. 6)", kind: path3d, x: y,
+      y: [x], z: h, by_mode: true, x_scale: 1.0e-3, y_scale: 1.0e-3, equal_aspect: true,
+      x_label: "east, km", y_label: "north, km", z_label: "altitude, km" }
   - { file: speed_thrust.png, title: "Speed and thrust", x: time, x_scale: 2.77778e-4,
       y: [V, thrust], x_label: "local time, h", y_label: "V, m/s; thrust, N" }
   # every sweep's path, as the paper's Fig. 7 draws its iterations

@@ -145,6 +145,12 @@ plots:
       x_label: "local time, h", y_label: "state of charge" }
   - { file: ground_track.png, title: "Ground track", x: y, y: [x], x_label: "east, m",
       y_label: "north, m", equal_aspect: true }
+  # each flight mode's ground track and path in the air (the paper's Fig. 6)
+  - { file: ground_track_modes.png, title: "Ground track by flight mode (Fig. 6)", x: y, y: [x],
+      by_mode: true, x_label: "east, m", y_label: "north, m", equal_aspect: true }
+  - { file: path_3d.png, title: "The day's path by flight mode (Fig. 6)", kind: path3d, x: y,
+      y: [x], z: h, by_mode: true, x_scale: 1.0e-3, y_scale: 1.0e-3, equal_aspect: true,
+      x_label: "east, km", y_label: "north, km", z_label: "altitude, km" }
   - { file: energy.png, title: "Battery and total energy", x: local_time_h,
       y: [E_batt_kwh, E_total_kwh], x_label: "local time, h", y_label: "energy, kWh" }
 driver: { type: simulate, integrator: rk4 }

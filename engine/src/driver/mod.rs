@@ -293,6 +293,11 @@ fn check_flight_modes(
     })
 }
 
+/// Whether the problem's time series comes from a nested problem file (a scenario).
+fn from_scenario_file(spec: &ProblemSpec) -> bool {
+    spec.subproblems.iter().any(|s| s.problem.is_some())
+}
+
 /// Checks that every plot draws columns the time series will have.
 fn check_plots(
     spec: &ProblemSpec,
@@ -329,15 +334,56 @@ fn check_plots(
                 message: "a plot needs at least one column in `y`".into(),
             });
         }
-        let named = std::iter::once((format!("{here}.x"), &plot.x)).chain(
-            plot.y
-                .iter()
-                .enumerate()
-                .map(|(j, y)| (format!("{here}.y[{j}]"), y)),
-        );
+        let invalid = |key: &str, message: &str| SetupError::Invalid {
+            location: map.locate(&format!("{here}.{key}")),
+            component: None,
+            message: message.into(),
+        };
+        let path3d = plot.kind == crate::spec::PlotKind::Path3d;
+        if path3d && plot.z.is_none() {
+            return Err(invalid(
+                "kind",
+                "a `kind: path3d` plot needs `z`, its vertical column",
+            ));
+        }
+        if path3d && plot.y.len() != 1 {
+            return Err(invalid(
+                "y",
+                "a `kind: path3d` plot draws one path: `y` names one column",
+            ));
+        }
+        if !path3d && plot.z.is_some() {
+            return Err(invalid("z", "`z` belongs to a `kind: path3d` plot"));
+        }
+        if plot.by_mode && (plot.each_iteration || plot.source == crate::spec::PlotSource::Metrics)
+        {
+            return Err(invalid(
+                "by_mode",
+                "`by_mode` splits the final time series by flight mode; it cannot be combined \
+                 with `each_iteration` or `source: metrics`",
+            ));
+        }
+        let has_modes = spec.flight_modes.is_some()
+            || matches!(spec.driver, DriverSpec::Simulate(_))
+            || from_scenario_file(spec);
+        if plot.by_mode && !has_modes {
+            return Err(invalid(
+                "by_mode",
+                "`by_mode` needs flight modes to split by: the problem's `flight_modes`, or a \
+                 simulation's modes",
+            ));
+        }
+        let named = std::iter::once((format!("{here}.x"), &plot.x))
+            .chain(
+                plot.y
+                    .iter()
+                    .enumerate()
+                    .map(|(j, y)| (format!("{here}.y[{j}]"), y)),
+            )
+            .chain(plot.z.iter().map(|z| (format!("{here}.z"), z)));
         // a scenario file's time series is a nested file's, known only when it has run: a
         // column it lacks is reported when the plot is drawn
-        let from_scenario = spec.subproblems.iter().any(|s| s.problem.is_some());
+        let from_scenario = from_scenario_file(spec);
         for (path, name) in named {
             if !from_scenario && !columns.contains(&name.as_str()) {
                 return Err(SetupError::Unknown {

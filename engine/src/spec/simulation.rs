@@ -109,6 +109,17 @@ pub struct PlotSpec {
     /// curve per sweep (the paper's Fig. 7), instead of from the last sweep's only.
     #[serde(default)]
     pub each_iteration: bool,
+    /// The vertical column of a `kind: path3d` plot (`x` east, `y` north, `z` up: a 3-D path).
+    /// Its ground axes are drawn times `x_scale`, and `z` times `y_scale`.
+    #[serde(default)]
+    pub z: Option<String>,
+    /// The vertical axis' label of a 3-D path (default: the column's name).
+    #[serde(default)]
+    pub z_label: Option<String>,
+    /// One curve per flight mode (the run's `flight_modes` stretches), labelled by the mode:
+    /// the paper's Fig. 6, each mode's ground track or 3-D path.
+    #[serde(default)]
+    pub by_mode: bool,
 }
 
 /// How a plot draws its points.
@@ -120,6 +131,9 @@ pub enum PlotKind {
     Line,
     /// One marker per point.
     Scatter,
+    /// A curve in three dimensions through (`x`, `y`, `z`), the ground on `x` and `y` at one
+    /// scale.
+    Path3d,
 }
 
 /// Where a plot reads its columns.
