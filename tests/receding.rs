@@ -148,14 +148,15 @@ optimizer: { type: ipm, tolerance: 1.0e-10, max_iterations: 200 }
     let mut p = common::from_text(text).unwrap();
     let r = p.run(&Default::default());
     assert_eq!(r.status, "failed", "{}", r.message);
-    // the first horizon that reaches past t = 10 s is the 6th (index 5: 5 s + 5 s window)
+    // the first horizon that reaches past t = 10 s is the 7th (it spans 6 s to 11 s), counted
+    // from 1 as the progress line counts
     let failed = r.metrics["failed_horizon"].as_u64().unwrap();
     assert!(
         r.message.contains(&format!("stopped at horizon {failed}")),
         "{}",
         r.message
     );
-    assert!((1..=6).contains(&failed), "failed at {failed}");
+    assert!((1..=7).contains(&failed), "failed at {failed}");
     let until = r.metrics["flown_until_s"].as_f64().unwrap();
     assert!(until > 0.0 && until <= 10.0, "flown until {until} s");
     let x = &r.design_variables["x"];

@@ -160,3 +160,64 @@ fn the_summary_reads_the_final_and_the_first_sweep() {
         "{e}"
     );
 }
+
+/// An infeasible problem: x² ≤ −1.
+const INFEASIBLE: &str = "name: bad
+components:
+  - name: f
+    type: expr
+    options: { exprs: [\"y = x\", \"c = x^2\"] }
+    promotes: [\"*\"]
+design_variables: { x: { initial: 1.0, lower: -5.0, upper: 5.0 } }
+objective: { name: y }
+constraints: { c: { upper: -1.0 } }
+driver: { type: mdf }
+optimizer: { type: sqp }
+";
+
+/// A scenario that runs but fails stops the sweeps there, as `failed`, naming it: the scenarios
+/// after it would work from its broken result. `continue_after_failure` goes on.
+#[test]
+fn a_failed_scenario_stops_the_sweeps_unless_told_to_go_on() {
+    let top = |go_on: bool| {
+        format!(
+            "name: top\ndriver: {{ type: gauss_seidel, max_iterations: 3, \
+             continue_after_failure: {go_on} }}\nsubproblems:\n  - name: bad\n    \
+             problem: bad.yaml\n    results: {{ y: \"design_variables.x\" }}\n  - name: after\n    \
+             problem: d1.yaml\n"
+        )
+    };
+    let stop = top(false);
+    let mut p = load_files(
+        "failed_stop",
+        &[
+            ("top.yaml", &stop),
+            ("bad.yaml", INFEASIBLE),
+            ("d1.yaml", D1),
+        ],
+    )
+    .unwrap();
+    let r = p.run(&RunOptions::default());
+    assert_eq!(r.status, "failed");
+    assert!(r.message.contains("scenario `bad` failed"), "{}", r.message);
+    let sweeps = r.metrics["iterations"].as_array().unwrap();
+    assert_eq!(sweeps.len(), 1);
+    assert_eq!(sweeps[0]["subproblems"].as_array().unwrap().len(), 1);
+    assert_eq!(sweeps[0]["subproblems"][0]["status"], "infeasible");
+
+    let go_on = top(true);
+    let mut p = load_files(
+        "failed_go_on",
+        &[
+            ("top.yaml", &go_on),
+            ("bad.yaml", INFEASIBLE),
+            ("d1.yaml", D1),
+        ],
+    )
+    .unwrap();
+    let r = p.run(&RunOptions::default());
+    assert_ne!(r.status, "converged");
+    let sweeps = r.metrics["iterations"].as_array().unwrap();
+    assert_eq!(sweeps.len(), 3);
+    assert_eq!(sweeps[2]["subproblems"].as_array().unwrap().len(), 2);
+}

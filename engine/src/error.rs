@@ -162,6 +162,9 @@ pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         .filter(|(s, c)| *s >= 0.8 || (!name.is_empty() && c.contains(name)))
         .collect();
     scored.sort_by(|a, b| b.0.total_cmp(&a.0));
+    // a name offered by several places (an input read twice) is suggested once
+    let mut seen = std::collections::HashSet::new();
+    scored.retain(|(_, c)| seen.insert(*c));
     scored
         .into_iter()
         .take(3)
@@ -181,6 +184,11 @@ mod tests {
         );
         assert_eq!(s[0], "sellar.discipline1");
         assert!(!s.contains(&"expr".to_string()));
+        // a candidate listed twice is suggested once
+        assert_eq!(
+            suggest("f.xx", ["f.x", "f.x", "g.y"]),
+            vec!["f.x".to_string()]
+        );
     }
 
     #[test]

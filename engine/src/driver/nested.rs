@@ -6,9 +6,11 @@
 //! `tolerance`, relative to `max(1, |value|)`, with every scenario converged, or until
 //! `max_iterations`. A scenario that cannot run (its file does not load, a result is missing)
 //! stops the driver as `failed`, with the sweeps so far in the report: later scenarios would
-//! otherwise run on stale values. A scenario that runs but does not converge is recorded with its
-//! status, and the driver cannot report `converged` after it: `failed` when a scenario failed in
-//! the last sweep, `max_iterations` when one stopped at its own limit.
+//! otherwise run on stale values. A scenario that runs and fails (a receding horizon that stopped
+//! at a horizon) stops the driver as `failed` too, unless `continue_after_failure`. One that
+//! runs but does not converge is recorded with its status, and the driver cannot report
+//! `converged` after it: `failed` when a scenario failed in the last sweep (when the sweeps go
+//! on after failures), `max_iterations` when one stopped at its own limit.
 //!
 //! `metrics` holds every quantity after the last sweep (lists too), `metrics.iterations` the
 //! numeric ones and each scenario's status and time per sweep, and `metrics.scenarios` each
@@ -180,6 +182,25 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
                         this_sweep = report.timeseries.clone();
                     }
                     scenario_metrics.insert(scenario.name.clone(), report.metrics);
+                    let broken = matches!(report.status.as_str(), "failed" | "infeasible");
+                    if broken && !gs.continue_after_failure {
+                        history.push(json!({
+                            "iteration": iteration,
+                            "subproblems": records,
+                            "quantities": scalars(&q),
+                        }));
+                        status = "failed";
+                        message = format!(
+                            "sweep {iteration}, scenario `{}` failed: {} (the sweeps stop here; \
+                             `driver.continue_after_failure: true` goes on)",
+                            scenario.name, report.message
+                        );
+                        if let Some(t) = this_sweep.take() {
+                            timeseries = Some(t.clone());
+                            sweep_timeseries.push(t);
+                        }
+                        break 'sweeps;
+                    }
                 }
                 Err(e) => {
                     records

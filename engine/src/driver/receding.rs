@@ -179,8 +179,10 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                     ) {
                         Ok(v) => Some(v),
                         Err(e) => {
-                            outcome =
-                                Some(Err(format!("horizon {index}: no simulated restart ({e})")));
+                            outcome = Some(Err(format!(
+                                "horizon {}: no simulated restart ({e})",
+                                index + 1
+                            )));
                             continue;
                         }
                     }
@@ -201,7 +203,10 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             let mut sub = match Problem::from_spec(s, problem.source.clone(), &problem.registry) {
                 Ok(p) => p,
                 Err(e) => {
-                    outcome = Some(Err(format!("horizon {index} could not be posed: {e}")));
+                    outcome = Some(Err(format!(
+                        "horizon {} could not be posed: {e}",
+                        index + 1
+                    )));
                     break;
                 }
             };
@@ -247,7 +252,8 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                 report.message
             ));
             outcome = Some(Err(format!(
-                "horizon {index} (t = {:.1} s) failed every attempt: {}",
+                "horizon {} of {count} (from t = {:.1} s) failed every attempt: {}",
+                index + 1,
                 phase.initial_time + start as f64 * step,
                 tried.join("; ")
             )));
@@ -700,7 +706,7 @@ fn finish(
     let (status, message) = match (&failure, &evaluation) {
         (Some((index, m)), _) => (
             "failed".to_string(),
-            format!("stopped at horizon {index}: {m}"),
+            format!("stopped at horizon {}: {m}", index + 1),
         ),
         (None, Err(e)) => (
             "failed".to_string(),
@@ -729,7 +735,8 @@ fn finish(
     report.metrics = json!({
         "horizons": records,
         "max_defect": max_defect,
-        "failed_horizon": failure.as_ref().map(|f| f.0),
+        // counted from 1, as the progress line counts
+        "failed_horizon": failure.as_ref().map(|f| f.0 + 1),
         "flown_until_s": flown_until,
     });
     report.timeseries = timeseries;

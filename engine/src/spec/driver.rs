@@ -207,6 +207,11 @@ pub struct GaussSeidelDriverSpec {
     /// (`propulsion.Kv`) puts its value in an object (`metrics.propulsion.Kv`).
     #[serde(default)]
     pub summary: indexmap::IndexMap<String, String>,
+    /// For scenarios: go on with the next scenario after one that failed or was infeasible (a
+    /// path that stopped at a horizon, say), which then reads what the failed one left. By default the sweeps stop
+    /// there, as `failed`: the scenarios after it would work from a broken result.
+    #[serde(default)]
+    pub continue_after_failure: bool,
 }
 
 impl Default for GaussSeidelDriverSpec {
@@ -219,6 +224,7 @@ impl Default for GaussSeidelDriverSpec {
             metrics: Vec::new(),
             timeseries_from: None,
             summary: Default::default(),
+            continue_after_failure: false,
         }
     }
 }
