@@ -119,7 +119,8 @@ fn multipliers_warm_start_the_next_horizon() {
 }
 
 /// A horizon that cannot be solved stops the chain with where it happened, and the steps never
-/// solved are NaN in the report, not the file's guesses posing as a flown trajectory.
+/// solved are NaN in the report, not the file's guesses posing as a flown trajectory. Before it
+/// stops, a horizon whose full span fails is cut to the previous horizon's remaining span.
 #[test]
 fn a_failed_horizon_stops_the_chain_and_leaves_the_rest_unflown() {
     // the regulator with a constraint that no x meets after t = 10 s
@@ -148,17 +149,22 @@ optimizer: { type: ipm, tolerance: 1.0e-10, max_iterations: 200 }
     let mut p = common::from_text(text).unwrap();
     let r = p.run(&Default::default());
     assert_eq!(r.status, "failed", "{}", r.message);
-    // the first horizon that reaches past t = 10 s is the 7th (it spans 6 s to 11 s), counted
-    // from 1 as the progress line counts
+    // horizon k (from 1) spans k − 1 to k + 4 s. The 7th is the first to reach past t = 10 s:
+    // both rungs fail, and it is cut to the 6th's remaining 4 s, which end at 10 s. So are the
+    // 8th (3 s), 9th (2 s) and 10th (1 s, the kept span); the 11th has nothing left to cut to
     let failed = r.metrics["failed_horizon"].as_u64().unwrap();
     assert!(
         r.message.contains(&format!("stopped at horizon {failed}")),
         "{}",
         r.message
     );
-    assert!((1..=7).contains(&failed), "failed at {failed}");
+    assert_eq!(failed, 11, "{}", r.message);
+    let horizons = r.metrics["horizons"].as_array().unwrap();
+    assert_eq!(horizons.len(), 10);
+    assert_eq!(horizons[5]["attempts"], 1);
+    assert_eq!(horizons[6]["attempts"], 3);
     let until = r.metrics["flown_until_s"].as_f64().unwrap();
-    assert!(until > 0.0 && until <= 10.0, "flown until {until} s");
+    assert!((until - 10.0).abs() < 1e-9, "flown until {until} s");
     let x = &r.design_variables["x"];
     assert!(
         x[0] == 1.0 && x.last().unwrap().is_nan(),

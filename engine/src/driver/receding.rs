@@ -114,149 +114,174 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         (total - rh.horizon).div_ceil(rh.shift) + 1
     };
     for index in 0..count {
-        let steps = rh.horizon.min(total - start);
-        let last = start + steps == total;
-        let mut spec = problem.original.clone();
-        let mut ph = phase.clone();
-        ph.transcription = phase.transcription.with_segments(steps);
-        ph.duration = DurationSpec::Fixed(steps as f64 * step);
-        ph.initial_time = phase.initial_time + start as f64 * step;
-        for (k, s) in ph.states.values_mut().enumerate() {
-            if index > 0 {
-                // the interior point relaxes bounds by about 1e-8 relative (IPOPT's
-                // bound_relax_factor), so the carried state may sit just outside its bound;
-                // it is put back on it, or the next horizon could not be posed
-                let lower = s.lower.unwrap_or(f64::NEG_INFINITY);
-                let upper = s.upper.unwrap_or(f64::INFINITY);
-                s.initial = Some(if lower <= upper {
-                    current[k].clamp(lower, upper)
-                } else {
-                    current[k]
-                });
-            }
-            if !last {
-                s.r#final = None;
-            }
+        // the full horizon first; if every rung fails, the previous horizon's own remaining
+        // span (its solution flies it, so that horizon has a feasible start) with the shifted
+        // warm starts: a receding horizon has no terminal condition, and a tail it never had
+        // to fly can leave the next horizon without a feasible continuation
+        let full = rh.horizon.min(total - start);
+        let shortened = previous_steps.saturating_sub(rh.shift);
+        let mut spans = vec![full];
+        if previous.is_some() && shortened >= rh.keep.max(1) && shortened < full {
+            spans.push(shortened);
         }
-        if index > 0 {
-            ph.initial_constraints.clear();
-        }
-        if !last {
-            ph.final_constraints.clear();
-        }
-        spec.phase = Some(ph);
-        spec.driver = DriverSpec::Monolithic {
-            initialize: MonolithicStart::Analysis,
-            explicit_outputs: Default::default(),
-        };
         let t0 = Instant::now();
         let mut outcome = None;
         let mut attempts = 0;
         let mut tried: Vec<String> = Vec::new();
         // the simulated tail of the shifted start, flown once for every rung that shifts
         let mut tail: Option<Result<indexmap::IndexMap<String, Vec<f64>>, String>> = None;
-        for attempt in 0..rh.attempts.max(1) {
-            attempts = attempt + 1;
-            // the ladder: the previous horizon shifted (with its multipliers when asked), then
-            // its primal values alone with a fresh barrier, then a simulation from the
-            // horizon's start with the controls held, then the file's own guesses, then the
-            // shifted primal values at a looser tolerance
-            let mut s = spec.clone();
-            if attempt >= 4 {
-                s.optimizer = s.optimizer.loosened(100.0);
+        let (mut steps, mut last) = (full, start + full == total);
+        for (pass, &span) in spans.iter().enumerate() {
+            steps = span;
+            last = start + steps == total;
+            if pass > 0 {
+                tail = None;
             }
-            let shifted_primal = !(2..4).contains(&attempt);
-            let simulated = match (attempt, &previous) {
-                (2, Some(prev)) => {
-                    let held = held_controls(&phase, &names, prev, Some(rh.shift));
-                    let wanted: Vec<String> = names.iter().map(|(n, _, _)| n.clone()).collect();
-                    match super::simulated_guess::simulate_horizon(
-                        &spec,
-                        &problem.source,
-                        &problem.registry,
-                        held,
-                        &wanted,
-                    ) {
-                        Ok(v) => Some(v),
-                        Err(e) => {
-                            outcome = Some(Err(format!(
-                                "horizon {}: no simulated restart ({e})",
-                                index + 1
-                            )));
-                            continue;
+            let mut spec = problem.original.clone();
+            let mut ph = phase.clone();
+            ph.transcription = phase.transcription.with_segments(steps);
+            ph.duration = DurationSpec::Fixed(steps as f64 * step);
+            ph.initial_time = phase.initial_time + start as f64 * step;
+            for (k, s) in ph.states.values_mut().enumerate() {
+                if index > 0 {
+                    // the interior point relaxes bounds by about 1e-8 relative (IPOPT's
+                    // bound_relax_factor), so the carried state may sit just outside its bound;
+                    // it is put back on it, or the next horizon could not be posed
+                    let lower = s.lower.unwrap_or(f64::NEG_INFINITY);
+                    let upper = s.upper.unwrap_or(f64::INFINITY);
+                    s.initial = Some(if lower <= upper {
+                        current[k].clamp(lower, upper)
+                    } else {
+                        current[k]
+                    });
+                }
+                if !last {
+                    s.r#final = None;
+                }
+            }
+            if index > 0 {
+                ph.initial_constraints.clear();
+            }
+            if !last {
+                ph.final_constraints.clear();
+            }
+            spec.phase = Some(ph);
+            spec.driver = DriverSpec::Monolithic {
+                initialize: MonolithicStart::Analysis,
+                explicit_outputs: Default::default(),
+            };
+            for attempt in 0..if pass == 0 { rh.attempts.max(1) } else { 2 } {
+                attempts += 1;
+                // the ladder: the previous horizon shifted (with its multipliers when asked), then
+                // its primal values alone with a fresh barrier, then a simulation from the
+                // horizon's start with the controls held, then the file's own guesses, then the
+                // shifted primal values at a looser tolerance
+                let mut s = spec.clone();
+                if attempt >= 4 {
+                    s.optimizer = s.optimizer.loosened(100.0);
+                }
+                let shifted_primal = !(2..4).contains(&attempt);
+                let simulated = match (attempt, &previous) {
+                    (2, Some(prev)) => {
+                        let held = held_controls(&phase, &names, prev, Some(rh.shift));
+                        let wanted: Vec<String> = names.iter().map(|(n, _, _)| n.clone()).collect();
+                        match super::simulated_guess::simulate_horizon(
+                            &spec,
+                            &problem.source,
+                            &problem.registry,
+                            held,
+                            &wanted,
+                        ) {
+                            Ok(v) => Some(v),
+                            Err(e) => {
+                                outcome = Some(Err(format!(
+                                    "horizon {}: no simulated restart ({e})",
+                                    index + 1
+                                )));
+                                continue;
+                            }
+                        }
+                    }
+                    (2, None) => {
+                        tried.push(format!("{}: not possible (no previous horizon)", RUNGS[2]));
+                        continue;
+                    }
+                    _ => None,
+                };
+                let warm_duals = match (&previous_duals, attempt) {
+                    (Some((d, prev_steps)), 0) if rh.warm_start == HorizonWarmStart::PrimalDual => {
+                        s.optimizer = s.optimizer.warm_started();
+                        Some(shift_duals(d, *prev_steps, rh.shift))
+                    }
+                    _ => None,
+                };
+                let mut sub = match Problem::from_spec(s, problem.source.clone(), &problem.registry)
+                {
+                    Ok(p) => p,
+                    Err(e) => {
+                        outcome = Some(Err(format!(
+                            "horizon {} could not be posed: {e}",
+                            index + 1
+                        )));
+                        break;
+                    }
+                };
+                if shifted_primal {
+                    if let Some(prev) = &previous {
+                        let added = steps.saturating_sub(previous_steps.saturating_sub(rh.shift));
+                        if tail.is_none() && rh.tail == HorizonTail::Simulate && added > 0 {
+                            let t_end = phase.initial_time
+                                + (start + previous_steps).saturating_sub(rh.shift) as f64 * step;
+                            tail = Some(simulated_tail(
+                                &spec,
+                                (t_end, step, added),
+                                &names,
+                                prev,
+                                problem,
+                            ));
+                        }
+                        let tail = tail.as_ref().and_then(|t| t.as_ref().ok());
+                        warm_start(&mut sub, &names, prev, (rh.shift, previous_steps), tail);
+                    }
+                    sub.initial_duals = warm_duals;
+                }
+                if let Some(values) = &simulated {
+                    for d in sub.targets.design.iter_mut() {
+                        if let Some(v) = values.get(&d.name).filter(|v| v.len() == d.var.size) {
+                            let mut guess = v.clone();
+                            if d.lower[0] == d.upper[0] {
+                                guess[0] = d.lower[0];
+                            }
+                            d.initial = Some(guess);
                         }
                     }
                 }
-                (2, None) => {
-                    tried.push(format!("{}: not possible (no previous horizon)", RUNGS[2]));
-                    continue;
-                }
-                _ => None,
-            };
-            let warm_duals = match (&previous_duals, attempt) {
-                (Some((d, prev_steps)), 0) if rh.warm_start == HorizonWarmStart::PrimalDual => {
-                    s.optimizer = s.optimizer.warm_started();
-                    Some(shift_duals(d, *prev_steps, rh.shift))
-                }
-                _ => None,
-            };
-            let mut sub = match Problem::from_spec(s, problem.source.clone(), &problem.registry) {
-                Ok(p) => p,
-                Err(e) => {
-                    outcome = Some(Err(format!(
-                        "horizon {} could not be posed: {e}",
-                        index + 1
-                    )));
+                let report = sub.run(&RunOptions::default());
+                if report.status == "converged" {
+                    outcome = Some(Ok((sub, report)));
                     break;
                 }
-            };
-            if shifted_primal {
-                if let Some(prev) = &previous {
-                    if tail.is_none() && rh.tail == HorizonTail::Simulate {
-                        let added = steps.saturating_sub(previous_steps.saturating_sub(rh.shift));
-                        let t_end = phase.initial_time
-                            + (start + previous_steps).saturating_sub(rh.shift) as f64 * step;
-                        tail = Some(simulated_tail(
-                            &spec,
-                            (t_end, step, added),
-                            &names,
-                            prev,
-                            problem,
-                        ));
-                    }
-                    let tail = tail.as_ref().and_then(|t| t.as_ref().ok());
-                    warm_start(&mut sub, &names, prev, (rh.shift, previous_steps), tail);
-                }
-                sub.initial_duals = warm_duals;
+                tried.push(format!(
+                    "{}{}: {} ({})",
+                    if pass > 0 {
+                        format!("shortened to {steps} steps, ")
+                    } else {
+                        String::new()
+                    },
+                    RUNGS[attempt.min(4)],
+                    report.status,
+                    report.message
+                ));
+                outcome = Some(Err(format!(
+                    "horizon {} of {count} (from t = {:.1} s) failed every attempt: {}",
+                    index + 1,
+                    phase.initial_time + start as f64 * step,
+                    tried.join("; ")
+                )));
             }
-            if let Some(values) = &simulated {
-                for d in sub.targets.design.iter_mut() {
-                    if let Some(v) = values.get(&d.name).filter(|v| v.len() == d.var.size) {
-                        let mut guess = v.clone();
-                        if d.lower[0] == d.upper[0] {
-                            guess[0] = d.lower[0];
-                        }
-                        d.initial = Some(guess);
-                    }
-                }
-            }
-            let report = sub.run(&RunOptions::default());
-            if report.status == "converged" {
-                outcome = Some(Ok((sub, report)));
+            if matches!(outcome, Some(Ok(_))) {
                 break;
             }
-            tried.push(format!(
-                "{}: {} ({})",
-                RUNGS[attempt.min(4)],
-                report.status,
-                report.message
-            ));
-            outcome = Some(Err(format!(
-                "horizon {} of {count} (from t = {:.1} s) failed every attempt: {}",
-                index + 1,
-                phase.initial_time + start as f64 * step,
-                tried.join("; ")
-            )));
         }
         let wall = t0.elapsed().as_secs_f64();
         match outcome {
