@@ -163,6 +163,9 @@ optimizer: { type: ipm, tolerance: 1.0e-10, max_iterations: 200 }
     assert_eq!(horizons.len(), 10);
     assert_eq!(horizons[5]["attempts"], 1);
     assert_eq!(horizons[6]["attempts"], 3);
+    assert_eq!(horizons[5]["steps"], 50);
+    assert_eq!(horizons[6]["steps"], 40);
+    assert_eq!(horizons[9]["steps"], 10);
     let until = r.metrics["flown_until_s"].as_f64().unwrap();
     assert!((until - 10.0).abs() < 1e-9, "flown until {until} s");
     let x = &r.design_variables["x"];

@@ -40,6 +40,8 @@ struct HorizonRecord {
     start_time: f64,
     status: String,
     attempts: usize,
+    /// The steps it spanned: the horizon's, or fewer when it was cut (the last rung).
+    steps: usize,
     iterations: usize,
     wall_time_s: f64,
 }
@@ -316,6 +318,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                     start_time: phase.initial_time + start as f64 * step,
                     status: report.status.clone(),
                     attempts,
+                    steps,
                     iterations: report.iterations,
                     wall_time_s: wall,
                 });
@@ -336,8 +339,13 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             let done = index + 1;
             let elapsed = clock.elapsed().as_secs_f64();
             let left = elapsed / done as f64 * (count - done) as f64;
+            let cut = if steps < full {
+                format!("  (cut to {steps} of {full} steps)")
+            } else {
+                String::new()
+            };
             println!(
-                "horizon {done}/{count}  t = {:.1} s of {:.1} s  {} iterations  {:.2} s  (about {:.1} s left)",
+                "horizon {done}/{count}  t = {:.1} s of {:.1} s  {} iterations  {:.2} s  (about {:.1} s left){cut}",
                 phase.initial_time + (start + steps) as f64 * step,
                 phase.initial_time + duration,
                 records.last().map_or(0, |r| r.iterations),
