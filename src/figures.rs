@@ -165,15 +165,9 @@ fn split_by_mode(
     rows: &[Vec<f64>],
     report: &Report,
 ) -> Curves {
-    let stretches = mode_stretches(&report.metrics);
-    let Some(t) = ts_column(columns, rows, "time").filter(|_| !stretches.is_empty()) else {
-        eprintln!(
-            "plot {}: no flight modes (or no `time` column) to split by; drawn whole",
-            p.file
-        );
+    let Some(masks) = run_mode_masks(p, columns, rows, report) else {
         return curves;
     };
-    let masks = mode_masks(&t, &stretches);
     let mut split = Vec::new();
     for (label, x, y) in &curves {
         for (mode, mask) in &masks {
@@ -186,6 +180,27 @@ fn split_by_mode(
         }
     }
     split
+}
+
+/// The run's flight-mode masks over the time series' nodes, or `None` (said once, and the plot
+/// drawn whole) when there are no modes or no `time` column.
+fn run_mode_masks(
+    p: &solstice_engine::spec::PlotSpec,
+    columns: &[String],
+    rows: &[Vec<f64>],
+    report: &Report,
+) -> Option<Vec<(String, Vec<bool>)>> {
+    let stretches = mode_stretches(&report.metrics);
+    let masks = ts_column(columns, rows, "time")
+        .filter(|_| !stretches.is_empty())
+        .map(|t| mode_masks(&t, &stretches));
+    if masks.is_none() {
+        eprintln!(
+            "plot {}: no flight modes (or no `time` column) to split by; drawn whole",
+            p.file
+        );
+    }
+    masks
 }
 
 /// One 3-D curve: label, x, y and z.
@@ -217,19 +232,17 @@ fn write_path3d(
     let x: Vec<f64> = x.iter().map(|v| p.x_scale * v).collect();
     let y: Vec<f64> = y.iter().map(|v| p.x_scale * v).collect();
     let z: Vec<f64> = z.iter().map(|v| p.y_scale * v).collect();
-    let stretches = mode_stretches(&report.metrics);
-    let t = ts_column(columns, rows, "time");
-    let parts: Vec<Path3> = match (&t, p.by_mode) {
-        (Some(t), true) if !stretches.is_empty() => mode_masks(t, &stretches)
+    let masks = if p.by_mode {
+        run_mode_masks(p, columns, rows, report)
+    } else {
+        None
+    };
+    let parts: Vec<Path3> = match masks {
+        Some(masks) => masks
             .into_iter()
             .map(|(mode, m)| (mode, masked(&x, &m), masked(&y, &m), masked(&z, &m)))
             .collect(),
-        _ => {
-            if p.by_mode {
-                eprintln!("plot {}: no flight modes to split by; drawn whole", p.file);
-            }
-            vec![(p.y[0].clone(), x, y, z)]
-        }
+        None => vec![(p.y[0].clone(), x, y, z)],
     };
     let z_name = p.z.clone().unwrap_or_default();
     let figure = plot3d::Figure3 {

@@ -229,7 +229,6 @@ pub fn parse_problem(
                     Ok(_) => spec_error(e, &source, syntax),
                 }
             })?;
-        let spec = resolve_steps(spec, &source)?;
         return Ok(LoadedProblem { spec, source });
     }
     let mut value: Value = serde_yaml::from_str(text).map_err(syntax)?;
@@ -244,28 +243,8 @@ pub fn parse_problem(
         })?;
         source.overridden.push(path);
     }
-    let spec = resolve_steps(deserialize_spec(value, &source)?, &source)?;
+    let spec = deserialize_spec(value, &source)?;
     Ok(LoadedProblem { spec, source })
-}
-
-/// Turns a phase's `transcription.step` into its segment count, after the overrides, so that a
-/// shortened duration keeps the step.
-fn resolve_steps(mut spec: ProblemSpec, source: &SourceMap) -> Result<ProblemSpec, SetupError> {
-    if let Some(phase) = spec.phase.as_mut() {
-        let duration = match phase.duration {
-            crate::spec::DurationSpec::Fixed(d) => Some(d),
-            crate::spec::DurationSpec::Free { .. } => None,
-        };
-        phase
-            .transcription
-            .resolve_step(duration)
-            .map_err(|(key, message)| SetupError::Invalid {
-                location: source.locate(&format!("phase.transcription.{key}")),
-                component: None,
-                message,
-            })?;
-    }
-    Ok(spec)
 }
 
 /// Replaces YAML's `.inf` / `-.inf`, which JSON cannot hold, by the largest finite numbers.

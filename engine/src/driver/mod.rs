@@ -92,6 +92,17 @@ impl Problem {
         source: SourceMap,
         registry: &Registry,
     ) -> Result<Self, SetupError> {
+        // a `step` becomes the segment count here, after every `--set`, so that the drivers
+        // reading the original phase see the count
+        if let Some(phase) = spec.phase.as_mut() {
+            phase
+                .resolve_step()
+                .map_err(|(key, message)| SetupError::Invalid {
+                    location: source.locate(&format!("phase.transcription.{key}")),
+                    component: None,
+                    message,
+                })?;
+        }
         let original = spec.clone();
         let phase = crate::phase::expand(&mut spec, &source)?;
         let model = build_model(&spec, registry, &source)?;

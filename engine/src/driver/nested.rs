@@ -118,7 +118,6 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
     let mut message = format!("{} sweeps without a fixed point", gs.max_iterations);
     let mut model_evaluations = 0;
     let mut sweeps = 0;
-    let mut timeseries: Option<TimeSeries> = None;
     let mut sweep_timeseries = Vec::new();
     let mut scenario_metrics = serde_json::Map::new();
     if let Some(name) = &gs.timeseries_from {
@@ -157,7 +156,8 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
                 );
             }
             let start = std::time::Instant::now();
-            match scenario.run(&mut q, &registry, options) {
+            // why the sweeps stop after this scenario, if they do (the message's tail)
+            let stop = match scenario.run(&mut q, &registry, options) {
                 Ok(report) => {
                     all_converged &= report.status == "converged";
                     any_failed |= report.status == "failed";
@@ -183,48 +183,34 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
                     }
                     scenario_metrics.insert(scenario.name.clone(), report.metrics);
                     let broken = matches!(report.status.as_str(), "failed" | "infeasible");
-                    if broken && !gs.continue_after_failure {
-                        history.push(json!({
-                            "iteration": iteration,
-                            "subproblems": records,
-                            "quantities": scalars(&q),
-                        }));
-                        status = "failed";
-                        message = format!(
-                            "sweep {iteration}, scenario `{}` failed: {} (the sweeps stop here; \
-                             `driver.continue_after_failure: true` goes on)",
-                            scenario.name, report.message
-                        );
-                        if let Some(t) = this_sweep.take() {
-                            timeseries = Some(t.clone());
-                            sweep_timeseries.push(t);
-                        }
-                        break 'sweeps;
-                    }
+                    (broken && !gs.continue_after_failure).then(|| {
+                        format!(
+                            " failed: {} (the sweeps stop here; `driver.continue_after_failure: \
+                             true` goes on)",
+                            report.message
+                        )
+                    })
                 }
                 Err(e) => {
                     records
                         .push(json!({ "name": scenario.name, "status": "failed", "message": e }));
-                    history.push(json!({
-                        "iteration": iteration,
-                        "subproblems": records,
-                        "quantities": scalars(&q),
-                    }));
-                    status = "failed";
-                    message = format!("sweep {iteration}, scenario `{}`: {e}", scenario.name);
-                    // what this sweep flew before the failure is still the run's time series
-                    if let Some(t) = this_sweep.take() {
-                        timeseries = Some(t.clone());
-                        sweep_timeseries.push(t);
-                    }
-                    break 'sweeps;
+                    Some(format!(": {e}"))
                 }
+            };
+            if let Some(why) = stop {
+                history.push(json!({
+                    "iteration": iteration,
+                    "subproblems": records,
+                    "quantities": scalars(&q),
+                }));
+                status = "failed";
+                message = format!("sweep {iteration}, scenario `{}`{why}", scenario.name);
+                // what this sweep flew before the failure is still the run's time series
+                sweep_timeseries.extend(this_sweep);
+                break 'sweeps;
             }
         }
-        if let Some(t) = this_sweep {
-            timeseries = Some(t.clone());
-            sweep_timeseries.push(t);
-        }
+        sweep_timeseries.extend(this_sweep);
         if first.is_none() {
             first = Some(q.clone());
         }
@@ -277,7 +263,7 @@ pub fn run(problem: &mut Problem, gs: &GaussSeidelDriverSpec, options: &RunOptio
     );
     metrics.insert("scenarios".into(), Value::Object(scenario_metrics));
     report.metrics = Value::Object(metrics);
-    report.timeseries = timeseries;
+    report.timeseries = sweep_timeseries.last().cloned();
     report.sweep_timeseries = sweep_timeseries;
     report
 }

@@ -266,7 +266,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                 tried.push(format!(
                     "{}{}: {} ({})",
                     if pass > 0 {
-                        format!("shortened to {steps} steps, ")
+                        format!("cut to {steps} steps, ")
                     } else {
                         String::new()
                     },

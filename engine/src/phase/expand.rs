@@ -31,10 +31,6 @@ fn bad(map: &SourceMap, path: &str, message: String) -> SetupError {
     }
 }
 
-fn segment_count(t: &TranscriptionSpec) -> usize {
-    t.segments().max(1)
-}
-
 fn grid(t: &TranscriptionSpec, map: &SourceMap) -> Result<Grid, SetupError> {
     let (segments, g) = match *t {
         TranscriptionSpec::Trapezoidal { segments, .. } => {
@@ -106,16 +102,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
     let Some(phase) = spec.phase.take() else {
         return Ok(None);
     };
-    let mut phase: PhaseSpec = phase;
-    // a spec built without the YAML loader may still carry its `step`
-    let duration = match phase.duration {
-        DurationSpec::Fixed(d) => Some(d),
-        DurationSpec::Free { .. } => None,
-    };
-    phase
-        .transcription
-        .resolve_step(duration)
-        .map_err(|(key, message)| bad(map, &format!("phase.transcription.{key}"), message))?;
+    let phase: PhaseSpec = phase;
     if phase.states.is_empty() {
         return Err(bad(
             map,
@@ -270,7 +257,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
         columns.push(name.clone());
         rates.push((name.clone(), s.rate.clone()));
     }
-    let segments = segment_count(&phase.transcription);
+    let segments = phase.transcription.segments().max(1);
     let per = (n - 1) / segments;
     let midpoints: Vec<f64> = (0..segments)
         .map(|k| (k as f64 + 0.5) / segments as f64)

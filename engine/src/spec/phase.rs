@@ -83,6 +83,18 @@ pub enum TranscriptionSpec {
     },
 }
 
+impl PhaseSpec {
+    /// Turns the transcription's `step` into its segment count for this phase's duration (see
+    /// [`TranscriptionSpec::resolve_step`]).
+    pub fn resolve_step(&mut self) -> Result<(), (&'static str, String)> {
+        let duration = match self.duration {
+            DurationSpec::Fixed(d) => Some(d),
+            DurationSpec::Free { .. } => None,
+        };
+        self.transcription.resolve_step(duration)
+    }
+}
+
 impl TranscriptionSpec {
     /// The number of segments (control steps).
     pub fn segments(&self) -> usize {
