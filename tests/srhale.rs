@@ -451,12 +451,26 @@ mod combined {
         );
         let of_day = m["replay_error_percent"].as_f64().unwrap();
         assert!((of_day - 100.0 * difference / 3.6e6 / solar).abs() < 1e-9);
+        // the figure quoted is the one that flies: the collocation's last node (the time
+        // series' E_total) corrected by the replay, and the gains follow it; the
+        // collocation's own figures are kept beside them
+        let ts = r.timeseries.as_ref().unwrap();
+        let e_total = ts.columns.iter().position(|c| c == "E_total").unwrap();
+        let last = ts.rows.iter().rev().map(|row| row[e_total]).find(|v| v.is_finite());
+        let collocation = m["collocation_end_of_day_energy_kwh"].as_f64().unwrap();
+        assert!((collocation - last.unwrap() / 3.6e6).abs() < 1e-9);
+        assert!((path - (collocation + difference / 3.6e6)).abs() < 1e-9);
+        let collocation_gain = m["collocation_energy_gain_percent"].as_f64().unwrap();
+        assert!((collocation_gain - 100.0 * (collocation - base) / capacity).abs() < 1e-9);
+        let collocation_combined = m["collocation_combined_gain_percent"].as_f64().unwrap();
+        assert!(
+            (collocation_combined - 100.0 * (collocation - first_base) / capacity).abs() < 1e-9
+        );
         assert_eq!(r.metrics["scenarios"]["path"]["replay"]["restarts"], 9);
         assert!(m["flight_modes"]["stretches"]
             .as_array()
             .is_some_and(|s| !s.is_empty()));
         assert_eq!(m["flown_until_s"].as_f64().unwrap(), 26160.0 + 1500.0);
-        let ts = r.timeseries.as_ref().unwrap();
         assert!(ts.columns.iter().any(|c| c == "E_batt") && ts.rows.len() > 100);
         assert_eq!(m["CT_table"].as_array().unwrap().len(), 29);
         // the figures' data: every sweep's path (Fig. 7), the final design's bins (Fig. 2) and

@@ -49,6 +49,8 @@ driver:
       100*(end_of_day_energy_kwh - first_baseline_end_of_day_energy_kwh)/battery_capacity_kwh
     flight_time_gain_h: >-
       (end_of_day_energy_kwh - first_baseline_end_of_day_energy_kwh)/(night_power_w/1000)
+    collocation_combined_gain_percent: >-
+      100*(collocation_end_of_day_energy_kwh - first_baseline_end_of_day_energy_kwh)/battery_capacity_kwh
     battery_mass_kg: battery_mass
     # the final propulsion design, as one object
     propulsion.Kv: Kv              # rad/s/V
@@ -141,7 +143,12 @@ subproblems:
       night_thrust_n: "last(finite(timeseries.thrust))"
       flight_modes: metrics.flight_modes
     derived:
-      end_of_day_energy_kwh: "end_of_day_energy_j/3.6e6"
+      # the figure quoted is the one that flies (the issue's rule): the collocation's end of
+      # day corrected by the restarted RK4 replay's summed window differences. The one-element
+      # Radau step is 15 s, about the phugoid's period, and its optimum can lean on the
+      # transcription's error; the collocation's own figure is kept beside it
+      collocation_end_of_day_energy_kwh: "end_of_day_energy_j/3.6e6"
+      end_of_day_energy_kwh: "(end_of_day_energy_j + replayed_energy_difference_j)/3.6e6"
       min_battery_kwh: "min_battery_j/3.6e6"
       # the day's collected energy (about: a mean over the collocation nodes)
       solar_energy_kwh: "mean_solar_w*(flown_until_s - flown_from_s)/3.6e6"
@@ -169,6 +176,8 @@ subproblems:
     derived:
       energy_gain_percent: >-
         100*(end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/battery_capacity_kwh
+      collocation_energy_gain_percent: >-
+        100*(collocation_end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/battery_capacity_kwh
 # the final sweep's path, as the paper's figures draw it (local standard time in hours)
 plots:
   - { file: energy.png, title: "Total and battery energy (Fig. 7a)", x: time, x_scale: 2.77778e-4,
