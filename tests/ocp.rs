@@ -32,20 +32,32 @@ fn brachistochrone_under_every_transcription() {
     assert!((f - 1.8016031).abs() < 1e-6, "{f}");
 }
 
-/// `optimizer.linear_solver: faer` (faer's LDLᵀ without pivoting) reaches FERAL's optimum on
-/// the brachistochrone, trapezoidal at 100 nodes and Radau, in as many iterations to within two.
+/// `optimizer.linear_solver: faer` (the default: faer's supernodal LBLᵀ) reaches FERAL's
+/// optimum on the brachistochrone, trapezoidal at 100 nodes and Radau, in as many iterations to
+/// within two, and reports its work in `metrics.linear_solver`.
 #[test]
 fn the_faer_kkt_solver_reaches_ferals_optimum() {
     for t in [
         "phase.transcription={type: trapezoidal, segments: 100}",
         "phase.transcription={type: radau, segments: 10, order: 3}",
     ] {
-        let feral = common::run("ocp/brachistochrone.yaml", &[t]);
+        let feral = common::run(
+            "ocp/brachistochrone.yaml",
+            &[t, "optimizer.linear_solver=feral"],
+        );
+        assert_eq!(feral.status, "converged", "{t}: {}", feral.message);
         let faer = common::run(
             "ocp/brachistochrone.yaml",
             &[t, "optimizer.linear_solver=faer"],
         );
         assert_eq!(faer.status, "converged", "{t}: {}", faer.message);
+        // FERAL's work is pounce's own and not counted; faer's is, an iteration at least one
+        // factorization
+        assert!(feral.metrics["linear_solver"].is_null());
+        let ls = &faer.metrics["linear_solver"];
+        assert_eq!(ls["solver"], "faer", "{ls}");
+        assert!(ls["factorizations"].as_u64().unwrap() as usize >= faer.iterations);
+        assert!(ls["factor_time_s"].as_f64().unwrap() > 0.0, "{ls}");
         let (a, b) = (
             feral.objective.unwrap().value,
             faer.objective.unwrap().value,

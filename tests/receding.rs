@@ -20,6 +20,25 @@ fn receding_horizon_matches_the_all_at_once_solution() {
         r.metrics["max_defect"]
     );
     assert_eq!(r.metrics["horizons"].as_array().unwrap().len(), 16);
+    // where the time went, summed over the horizons: every one factored its KKT systems at
+    // least once an iteration, and the parts do not exceed the solves' wall time
+    let t = &r.metrics["time_breakdown"];
+    let num = |k: &str| t[k].as_f64().unwrap_or_else(|| panic!("{k}: {t}"));
+    assert_eq!(num("solves"), 16.0);
+    assert!(num("factorizations") >= r.iterations as f64, "{t}");
+    assert!(num("linear_solves") >= num("factorizations"), "{t}");
+    for part in [
+        "model_time_s",
+        "jacobian_time_s",
+        "hessian_time_s",
+        "factor_time_s",
+    ] {
+        assert!(num(part) > 0.0, "{part}: {t}");
+    }
+    assert!(
+        num("other_time_s") >= 0.0 && num("other_time_s") < num("wall_time_s"),
+        "{t}"
+    );
     let (_, rows_rh) = rh.timeseries().map(|t| (t.columns, t.rows)).unwrap();
 
     let mut all = common::load("ocp/regulator.yaml", &["driver={type: monolithic}"]).unwrap();

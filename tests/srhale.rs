@@ -456,7 +456,12 @@ mod combined {
         // collocation's own figures are kept beside them
         let ts = r.timeseries.as_ref().unwrap();
         let e_total = ts.columns.iter().position(|c| c == "E_total").unwrap();
-        let last = ts.rows.iter().rev().map(|row| row[e_total]).find(|v| v.is_finite());
+        let last = ts
+            .rows
+            .iter()
+            .rev()
+            .map(|row| row[e_total])
+            .find(|v| v.is_finite());
         let collocation = m["collocation_end_of_day_energy_kwh"].as_f64().unwrap();
         assert!((collocation - last.unwrap() / 3.6e6).abs() < 1e-9);
         assert!((path - (collocation + difference / 3.6e6)).abs() < 1e-9);

@@ -19,6 +19,7 @@ mod simulate;
 pub mod simulated_guess;
 mod solve;
 mod targets;
+mod time_breakdown;
 
 pub use atc::AtcPlan;
 pub use gauss_seidel::Subproblem;

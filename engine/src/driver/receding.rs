@@ -107,6 +107,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
     // the last horizon's multipliers and its step count
     let mut previous_duals: Option<(super::NamedDuals, usize)> = None;
     let mut records = Vec::new();
+    let mut breakdown = super::time_breakdown::TimeBreakdown::default();
     let mut start = 0;
     let mut failure = None;
     let clock = Instant::now();
@@ -259,6 +260,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                     }
                 }
                 let report = sub.run(&RunOptions::default());
+                breakdown.add(report.wall_time_s, &report.metrics);
                 if report.status == "converged" {
                     outcome = Some(Ok((sub, report)));
                     break;
@@ -366,6 +368,9 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         failure,
         (phase.initial_time, step, per),
     );
+    if let Some(metrics) = report.metrics.as_object_mut() {
+        metrics.insert("time_breakdown".into(), json!(breakdown));
+    }
     if let (Some(settings), Some(metrics)) = (&rh.replay, report.metrics.as_object_mut()) {
         let clock = Instant::now();
         let mut check = replay_check(problem, &names, &stitched, per, settings);

@@ -129,6 +129,7 @@ pub fn run(
                 history: Vec::new(),
                 function_evaluations,
                 gradient_evaluations,
+                linear_solver: optimizer.linear_solver(),
             };
             observer.finish(&result);
             return result;
@@ -183,6 +184,7 @@ pub fn run(
         history,
         function_evaluations,
         gradient_evaluations,
+        linear_solver: optimizer.linear_solver(),
     };
     observer.finish(&result);
     result

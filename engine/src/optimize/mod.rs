@@ -112,6 +112,31 @@ pub struct OptimizationResult {
     pub function_evaluations: usize,
     /// Gradient/Jacobian evaluations requested.
     pub gradient_evaluations: usize,
+    /// The KKT linear solver's work, from optimizers that factor sparse systems (`ipm`).
+    pub linear_solver: Option<LinearSolverCounts>,
+}
+
+/// The work of an optimizer's sparse KKT solver over one run, for the timing breakdown beside
+/// the model's (IPOPT's `print_timing_statistics` in spirit).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct LinearSolverCounts {
+    /// Which solver did the work (`faer`).
+    pub solver: &'static str,
+    /// Numeric factorizations, the inertia corrections' repeats included.
+    pub factorizations: usize,
+    /// Wall time of the numeric factorizations, s.
+    pub factor_time_s: f64,
+    /// Solves with the factors (each right-hand side and refinement step).
+    pub solves: usize,
+    /// Wall time of the solves, s.
+    pub solve_time_s: f64,
+    /// Factorizations whose inertia was not the one asked for, so the optimizer perturbed the
+    /// matrix and factored again.
+    pub wrong_inertia: usize,
+    /// Order of the last system factored.
+    pub dimension: usize,
+    /// Nonzeros of its factor L.
+    pub factor_nonzeros: usize,
 }
 
 /// Error that stops an optimizer before it can take its first step.
@@ -155,4 +180,8 @@ pub trait Optimizer {
     }
     /// (function evaluations, gradient evaluations) so far.
     fn evaluation_counts(&self) -> (usize, usize);
+    /// The KKT linear solver's work so far, from methods that factor sparse systems.
+    fn linear_solver(&self) -> Option<LinearSolverCounts> {
+        None
+    }
 }

@@ -114,9 +114,14 @@ pub struct MonolithicProblem<'a> {
     pub jacobians: usize,
     /// Hessian evaluations.
     pub hessians: usize,
-    /// Wall time spent in Jacobian evaluations, s.
+    /// Wall time of the model evaluations (forward passes), s.
+    pub model_time: f64,
+    /// Wall time of the first derivatives: the components' partials, their chain-rule
+    /// accumulation and the Jacobian's assembly, wherever they were asked for (the objective's
+    /// gradient usually asks first), s.
     pub jacobian_time: f64,
-    /// Wall time spent in Hessian evaluations, s.
+    /// Wall time of the second derivatives alone (the reverse pass and the components'
+    /// weighted Hessians, after the partials), s.
     pub hessian_time: f64,
 }
 
@@ -308,6 +313,7 @@ impl<'a> MonolithicProblem<'a> {
             evaluations: 0,
             jacobians: 0,
             hessians: 0,
+            model_time: 0.0,
             jacobian_time: 0.0,
             hessian_time: 0.0,
         })
@@ -399,6 +405,14 @@ impl<'a> MonolithicProblem<'a> {
         if self.values_at.as_deref() == Some(x) {
             return Ok(());
         }
+        let clock = std::time::Instant::now();
+        let result = self.evaluate(x);
+        self.model_time += clock.elapsed().as_secs_f64();
+        result
+    }
+
+    /// The forward pass of [`Self::forward`], untimed.
+    fn evaluate(&mut self, x: &[f64]) -> Result<(), EvalError> {
         self.values_at = None;
         self.partials_at = None;
         let core = &mut self.model.core;
@@ -439,12 +453,14 @@ impl<'a> MonolithicProblem<'a> {
         if self.partials_at.as_deref() == Some(x) {
             return Ok(());
         }
+        let clock = std::time::Instant::now();
         let core = &mut self.model.core;
         for &c in self.chain.order() {
             core.linearize_component(c)?;
         }
         self.chain.accumulate(core);
         self.partials_at = Some(x.to_vec());
+        self.jacobian_time += clock.elapsed().as_secs_f64();
         Ok(())
     }
 
@@ -572,8 +588,8 @@ impl Nlp for MonolithicProblem<'_> {
     }
 
     fn jacobian_values(&mut self, x: &[f64], values: &mut [f64]) -> Result<(), EvalError> {
-        let clock = std::time::Instant::now();
         self.linearize(x)?;
+        let clock = std::time::Instant::now();
         self.jacobians += 1;
         values.fill(0.0);
         for t in &self.jac.terms {
@@ -597,8 +613,8 @@ impl Nlp for MonolithicProblem<'_> {
         if self.hess.is_none() {
             return Err(EvalError::new("", "a component has no second derivatives"));
         }
-        let clock = std::time::Instant::now();
         self.linearize(x)?;
+        let clock = std::time::Instant::now();
         let sigma = objective_factor * self.objective_sign();
         let core = &mut self.model.core;
         let mut weights: Vec<Vec<f64>> =
@@ -706,7 +722,7 @@ pub fn run(
         nlp.num_residuals(),
         nlp.num_substituted(),
     );
-    let (jac_time, hess_time) = (nlp.jacobian_time, nlp.hessian_time);
+    let (model_time, jac_time, hess_time) = (nlp.model_time, nlp.jacobian_time, nlp.hessian_time);
     let duals = result
         .bound_multipliers
         .as_ref()
@@ -730,8 +746,10 @@ pub fn run(
         "max_consistency_residual": consistency,
         "exact_hessian": exact,
         "hessian_evaluations": hessians,
+        "model_time_s": model_time,
         "jacobian_time_s": jac_time,
         "hessian_time_s": hess_time,
+        "linear_solver": result.linear_solver,
         "start": start_note,
         "optimizer_history": result.history,
         "function_evaluations": result.function_evaluations,

@@ -15,7 +15,9 @@ mod settings;
 
 pub use settings::{HessianMode, IpmSettings, LinearSolver};
 
-use super::{IterationRecord, Optimizer, OptimizerError, Point, Status, StepOutcome};
+use super::{
+    IterationRecord, LinearSolverCounts, Optimizer, OptimizerError, Point, Status, StepOutcome,
+};
 use crate::nlp::{Duals, Nlp};
 use bridge::Bridge;
 use pounce_rs::{ApplicationReturnStatus, IpoptApplication, TNLP};
@@ -30,6 +32,9 @@ pub struct Ipm {
     multipliers: Vec<f64>,
     duals: Option<Duals>,
     counts: (usize, usize),
+    /// The faer backends' work, summed over every backend pounce built (its restoration phase
+    /// builds its own).
+    kkt: Rc<RefCell<faer_kkt::FaerLdltStats>>,
 }
 
 impl Ipm {
@@ -235,6 +240,20 @@ impl Optimizer for Ipm {
             .map(|d| (d.z_lower.clone(), d.z_upper.clone()))
     }
 
+    fn linear_solver(&self) -> Option<LinearSolverCounts> {
+        let s = self.kkt.borrow();
+        (s.factorizations > 0).then(|| LinearSolverCounts {
+            solver: "faer",
+            factorizations: s.factorizations,
+            factor_time_s: s.factor_secs,
+            solves: s.solves,
+            solve_time_s: s.solve_secs,
+            wrong_inertia: s.wrong_inertia,
+            dimension: s.dim,
+            factor_nonzeros: s.l_nnz,
+        })
+    }
+
     fn evaluation_counts(&self) -> (usize, usize) {
         self.counts
     }
@@ -265,8 +284,9 @@ impl Ipm {
         let shared = Rc::new(RefCell::new(bridge));
         let mut app = IpoptApplication::new();
         if solver == LinearSolver::Faer {
-            app.set_linear_backend_factory(Box::new(|_choice| {
-                Box::new(faer_kkt::FaerLdlt::new(Default::default()))
+            let sink = Rc::clone(&self.kkt);
+            app.set_linear_backend_factory(Box::new(move |_choice| {
+                Box::new(faer_kkt::FaerLdlt::new(Default::default()).reporting_to(Rc::clone(&sink)))
             }));
         }
         let setup = app

@@ -62,7 +62,9 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 use pounce_common::types::{Index, Number};
 use pounce_linsol::{EMatrixFormat, ESymSolverStatus, SparseSymLinearSolverInterface};
+use std::cell::RefCell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::rc::Rc;
 use std::time::Instant;
 
 mod ordering;
@@ -176,6 +178,41 @@ pub struct FaerLdltStats {
     pub a_nnz: usize,
 }
 
+impl FaerLdltStats {
+    /// Adds another backend's counters to these; the sizes become the other's (the last
+    /// system).
+    pub fn absorb(&mut self, o: &FaerLdltStats) {
+        self.symbolic += o.symbolic;
+        self.symbolic_secs += o.symbolic_secs;
+        self.factorizations += o.factorizations;
+        self.factor_secs += o.factor_secs;
+        self.solves += o.solves;
+        self.solve_secs += o.solve_secs;
+        self.refine_steps += o.refine_steps;
+        self.factors_with_tiny += o.factors_with_tiny;
+        self.tiny_pivots += o.tiny_pivots;
+        self.flipped_pivots += o.flipped_pivots;
+        self.wrong_inertia += o.wrong_inertia;
+        self.singular += o.singular;
+        self.fatal += o.fatal;
+        self.max_berr_accepted = self.max_berr_accepted.max(o.max_berr_accepted);
+        if o.dim > 0 {
+            self.supernodal = o.supernodal;
+            self.dim = o.dim;
+            self.l_nnz = o.l_nnz;
+            self.a_nnz = o.a_nnz;
+        }
+    }
+}
+
+impl Drop for FaerLdlt {
+    fn drop(&mut self) {
+        if let Some(sink) = &self.sink {
+            sink.borrow_mut().absorb(&self.local);
+        }
+    }
+}
+
 /// Sparse symmetric indefinite backend on faer's LDLᵀ. See the module docs.
 pub struct FaerLdlt {
     opts: FaerLdltOptions,
@@ -212,6 +249,8 @@ pub struct FaerLdlt {
     work_r: Vec<f64>,
     work_best: Vec<f64>,
     local: FaerLdltStats,
+    /// Where the counters go when the backend is dropped (the optimizer's timing breakdown).
+    sink: Option<Rc<RefCell<FaerLdltStats>>>,
 }
 
 impl std::fmt::Debug for FaerLdlt {
@@ -258,7 +297,14 @@ impl FaerLdlt {
             work_r: Vec::new(),
             work_best: Vec::new(),
             local: FaerLdltStats::default(),
+            sink: None,
         }
+    }
+
+    /// The same backend, adding its counters to `sink` when it is dropped.
+    pub fn reporting_to(mut self, sink: Rc<RefCell<FaerLdltStats>>) -> Self {
+        self.sink = Some(sink);
+        self
     }
 
     fn bump<F: Fn(&mut FaerLdltStats)>(&mut self, f: F) {
