@@ -368,6 +368,9 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         failure,
         (phase.initial_time, step, per),
     );
+    if options.verbose {
+        println!("time in the horizons' solves: {}", breakdown.summary());
+    }
     if let Some(metrics) = report.metrics.as_object_mut() {
         metrics.insert("time_breakdown".into(), json!(breakdown));
     }

@@ -55,6 +55,30 @@ impl TimeBreakdown {
             - self.factor_time_s
             - self.linear_solve_time_s;
     }
+
+    /// One line: the wall time and each part's share of it.
+    pub fn summary(&self) -> String {
+        let share = |t: f64| {
+            if self.wall_time_s > 0.0 {
+                100.0 * t / self.wall_time_s
+            } else {
+                0.0
+            }
+        };
+        format!(
+            "{:.1} s over {} solves: KKT factorizations {:.0} % ({}), KKT solves {:.0} %, \
+             Jacobians {:.0} %, Hessians {:.0} %, model {:.0} %, the optimizer and setup {:.0} %",
+            self.wall_time_s,
+            self.solves,
+            share(self.factor_time_s),
+            self.factorizations,
+            share(self.linear_solve_time_s),
+            share(self.jacobian_time_s),
+            share(self.hessian_time_s),
+            share(self.model_time_s),
+            share(self.other_time_s),
+        )
+    }
 }
 
 #[cfg(test)]
@@ -76,5 +100,10 @@ mod tests {
         assert_eq!((t.solves, t.factorizations, t.linear_solves), (2, 4, 6));
         assert!((t.model_time_s - 0.2).abs() < 1e-12);
         assert!((t.other_time_s - (1.5 - 0.2 - 0.2 - 0.3 - 0.15 - 0.05)).abs() < 1e-12);
+        let line = t.summary();
+        assert!(
+            line.starts_with("1.5 s over 2 solves: KKT factorizations 10 % (4)"),
+            "{line}"
+        );
     }
 }
