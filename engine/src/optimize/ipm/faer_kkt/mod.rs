@@ -19,6 +19,13 @@
 //!   under `ipm` with it (62 in FERAL's iterations), and the SRHALE horizon takes the same 83.
 //! - **LDLᵀ** without pivoting, with faer's dynamic regularization (kept for diagnosis): faster
 //!   still, but its inertia is an estimate, described next.
+//!
+//! Measured on the SRHALE reference horizon (3,902 rows, 22,557 nonzeros in the lower
+//! triangle): 110,312 in L, 1,470 a collocation step where one step's dense block would be
+//! 1,352, so the ordering leaves little fill to win. 130 factorizations for 83 iterations (45
+//! repeated after a wrong inertia), about 1.9 ms each, and 195 solves: together about half of
+//! the solve's time, which the solve reports in `metrics.linear_solver` (counted here, in
+//! [`FaerLdltStats`], and summed over every backend pounce builds).
 
 //! # Data layout
 //! pounce hands a CSR-0 *upper* triangle (`EMatrixFormat::CsrFormat0Offset`):
