@@ -206,3 +206,77 @@ fn the_iteration_limit_is_a_status() {
     let r = solve(&mut Hs071, settings);
     assert_eq!(r.status, Status::MaxIterations, "{}", r.message);
 }
+
+/// HS071 whose Hessian is NaN at its second evaluation: the faer backend refuses
+/// the matrix, and the solve is taken again from the start on FERAL, where the Hessian is
+/// finite again.
+struct NanHessianOnce {
+    calls: usize,
+}
+
+impl Nlp for NanHessianOnce {
+    fn num_variables(&self) -> usize {
+        Hs071.num_variables()
+    }
+    fn num_constraints(&self) -> usize {
+        Hs071.num_constraints()
+    }
+    fn variable_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        Hs071.variable_bounds()
+    }
+    fn constraint_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        Hs071.constraint_bounds()
+    }
+    fn initial_point(&self) -> Vec<f64> {
+        Hs071.initial_point()
+    }
+    fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
+        Hs071.objective(x)
+    }
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        Hs071.gradient(x, g)
+    }
+    fn constraints(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        Hs071.constraints(x, g)
+    }
+    fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
+        Hs071.jacobian_structure()
+    }
+    fn jacobian_values(&mut self, x: &[f64], v: &mut [f64]) -> Result<(), EvalError> {
+        Hs071.jacobian_values(x, v)
+    }
+    fn hessian_structure(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        Hs071.hessian_structure()
+    }
+    fn hessian_values(
+        &mut self,
+        x: &[f64],
+        of: f64,
+        l: &[f64],
+        v: &mut [f64],
+    ) -> Result<(), EvalError> {
+        self.calls += 1;
+        Hs071.hessian_values(x, of, l, v)?;
+        if self.calls == 2 {
+            v[0] = f64::NAN;
+        }
+        Ok(())
+    }
+}
+
+#[test]
+fn a_solve_that_fails_on_faer_is_taken_again_on_feral() {
+    let mut nlp = NanHessianOnce { calls: 0 };
+    let r = solve(&mut nlp, IpmSettings::default());
+    assert_eq!(r.status, Status::Converged, "{}", r.message);
+    assert!(
+        r.message.contains("re-solved with linear_solver feral"),
+        "{}",
+        r.message
+    );
+    assert!((r.point.objective - 17.014017140224134).abs() < 1e-6);
+    // the iterations of both solves are counted, and faer's work before it gave up
+    assert!(r.iterations > 8, "{}", r.iterations);
+    let ls = r.linear_solver.expect("faer factored before the NaN");
+    assert!(ls.factorizations >= 1 && ls.solver == "faer", "{ls:?}");
+}
