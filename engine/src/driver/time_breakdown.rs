@@ -18,6 +18,9 @@ pub struct TimeBreakdown {
     pub jacobian_time_s: f64,
     /// Second derivatives, s.
     pub hessian_time_s: f64,
+    /// Symbolic analyses of the KKT systems' pattern, and their wall time, s.
+    pub analyses: usize,
+    pub analysis_time_s: f64,
     /// Numeric factorizations of the KKT systems.
     pub factorizations: usize,
     /// Their wall time, s.
@@ -44,6 +47,8 @@ impl TimeBreakdown {
         self.model_time_s += f("model_time_s");
         self.jacobian_time_s += f("jacobian_time_s");
         self.hessian_time_s += f("hessian_time_s");
+        self.analyses += count("analyses");
+        self.analysis_time_s += secs("analysis_time_s");
         self.factorizations += count("factorizations");
         self.factor_time_s += secs("factor_time_s");
         self.linear_solves += count("solves");
@@ -52,6 +57,7 @@ impl TimeBreakdown {
             - self.model_time_s
             - self.jacobian_time_s
             - self.hessian_time_s
+            - self.analysis_time_s
             - self.factor_time_s
             - self.linear_solve_time_s;
     }
@@ -66,10 +72,13 @@ impl TimeBreakdown {
             }
         };
         format!(
-            "{:.1} s over {} solves: KKT factorizations {:.0} % ({}), KKT solves {:.0} %, \
+            "{:.1} s over {} solves: KKT analyses {:.0} % ({}), factorizations {:.0} % ({}), \
+             solves {:.0} %, \
              Jacobians {:.0} %, Hessians {:.0} %, model {:.0} %, the optimizer and setup {:.0} %",
             self.wall_time_s,
             self.solves,
+            share(self.analysis_time_s),
+            self.analyses,
             share(self.factor_time_s),
             self.factorizations,
             share(self.linear_solve_time_s),
@@ -102,7 +111,7 @@ mod tests {
         assert!((t.other_time_s - (1.5 - 0.2 - 0.2 - 0.3 - 0.15 - 0.05)).abs() < 1e-12);
         let line = t.summary();
         assert!(
-            line.starts_with("1.5 s over 2 solves: KKT factorizations 10 % (4)"),
+            line.starts_with("1.5 s over 2 solves: KKT analyses 0 % (0), factorizations 10 % (4)"),
             "{line}"
         );
     }

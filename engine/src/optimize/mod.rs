@@ -122,6 +122,10 @@ pub struct OptimizationResult {
 pub struct LinearSolverCounts {
     /// Which solver did the work (`faer`).
     pub solver: &'static str,
+    /// Symbolic analyses (ordering and elimination tree).
+    pub analyses: usize,
+    /// Their wall time, s.
+    pub analysis_time_s: f64,
     /// Numeric factorizations, the inertia corrections' repeats included.
     pub factorizations: usize,
     /// Wall time of the numeric factorizations, s.

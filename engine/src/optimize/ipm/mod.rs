@@ -244,6 +244,8 @@ impl Optimizer for Ipm {
         let s = self.kkt.borrow();
         (s.factorizations > 0).then(|| LinearSolverCounts {
             solver: "faer",
+            analyses: s.symbolic,
+            analysis_time_s: s.symbolic_secs,
             factorizations: s.factorizations,
             factor_time_s: s.factor_secs,
             solves: s.solves,
