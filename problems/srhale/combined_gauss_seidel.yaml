@@ -131,9 +131,9 @@ subproblems:
       design_nodes: "len(timeseries.time)"
       # the accuracy check: the same controls flown by RK4 (path_day.yaml's driver.replay),
       # restarted from the collocation every 10 steps, the windows' differences summed; and
-      # the open-loop difference of the whole day, which a heading drift dominates
+      # the last window's own end difference
       replayed_energy_difference_j: metrics.replay.outputs.E_total.accumulated_difference
-      open_loop_energy_difference_j: metrics.replay.outputs.E_total.difference
+      last_window_energy_difference_j: metrics.replay.outputs.E_total.difference
       # the panels' mean power over the nodes, for the day's collected energy
       mean_solar_w: "mean(finite(timeseries.P_solar))"
       min_battery_j: "min(finite(timeseries.E_batt))"

@@ -35,6 +35,8 @@ pub struct Ipm {
     /// The faer backends' work, summed over every backend pounce built (its restoration phase
     /// builds its own).
     kkt: Rc<RefCell<faer_kkt::FaerLdltStats>>,
+    /// pounce's return code of the last solve.
+    last_code: Option<ApplicationReturnStatus>,
 }
 
 impl Ipm {
@@ -193,15 +195,24 @@ impl Optimizer for Ipm {
         observe: &mut dyn FnMut(IterationRecord),
     ) -> StepOutcome {
         let solver = self.settings.linear_solver;
+        let refused = |s: &faer_kkt::FaerLdltStats| s.singular + s.fatal;
+        let before = refused(&self.kkt.borrow());
         let outcome = self.solve_with(nlp, observe, solver);
-        // faer pivots within supernodes only; a solve it fails is re-run on FERAL, which also
-        // delays pivots across them (a failure either way is reported as such)
+        // faer pivots within supernodes only; a solve that failed after faer refused a matrix
+        // (singular or unusable) is re-run on FERAL, which also delays pivots across them. A
+        // failure that faer took no part in (a restoration phase that found no feasible
+        // point, an evaluation error) would only repeat on FERAL, so it is reported as it is.
+        let implicated = refused(&self.kkt.borrow()) > before
+            || matches!(
+                self.last_code,
+                Some(ApplicationReturnStatus::ErrorInStepComputation)
+            );
         match outcome {
             StepOutcome::Concluded {
                 status: Status::Failed,
                 message,
                 iterations,
-            } if solver == LinearSolver::Faer => {
+            } if solver == LinearSolver::Faer && implicated => {
                 match self.solve_with(nlp, observe, LinearSolver::Feral) {
                     StepOutcome::Concluded {
                         status,
@@ -312,6 +323,7 @@ impl Ipm {
         self.counts.0 += bridge.function_evaluations;
         self.counts.1 += bridge.gradient_evaluations;
         let code = code.unwrap_or(ApplicationReturnStatus::InternalError);
+        self.last_code = Some(code);
         let mut message = format!("ipm: {code:?} after {} iterations", bridge.iterations);
         if let (Some(e), false) = (
             &bridge.last_error,

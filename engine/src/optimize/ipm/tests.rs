@@ -280,3 +280,64 @@ fn a_solve_that_fails_on_faer_is_taken_again_on_feral() {
     let ls = r.linear_solver.expect("faer factored before the NaN");
     assert!(ls.factorizations >= 1 && ls.solver == "faer", "{ls:?}");
 }
+
+/// HS071 whose constraints cannot be evaluated away from the start: every trial point fails.
+struct UnevaluableAwayFromStart;
+
+impl Nlp for UnevaluableAwayFromStart {
+    fn num_variables(&self) -> usize {
+        Hs071.num_variables()
+    }
+    fn num_constraints(&self) -> usize {
+        Hs071.num_constraints()
+    }
+    fn variable_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        Hs071.variable_bounds()
+    }
+    fn constraint_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        Hs071.constraint_bounds()
+    }
+    fn initial_point(&self) -> Vec<f64> {
+        Hs071.initial_point()
+    }
+    fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
+        Hs071.objective(x)
+    }
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        Hs071.gradient(x, g)
+    }
+    fn constraints(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        let start = Hs071.initial_point();
+        if x.iter().zip(&start).any(|(a, b)| (a - b).abs() > 1e-3) {
+            return Err(EvalError::new("g", "outside the model's range"));
+        }
+        Hs071.constraints(x, g)
+    }
+    fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
+        Hs071.jacobian_structure()
+    }
+    fn jacobian_values(&mut self, x: &[f64], v: &mut [f64]) -> Result<(), EvalError> {
+        Hs071.jacobian_values(x, v)
+    }
+    fn hessian_structure(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        Hs071.hessian_structure()
+    }
+    fn hessian_values(
+        &mut self,
+        x: &[f64],
+        of: f64,
+        l: &[f64],
+        v: &mut [f64],
+    ) -> Result<(), EvalError> {
+        Hs071.hessian_values(x, of, l, v)
+    }
+}
+
+#[test]
+fn a_failure_faer_took_no_part_in_is_not_repeated_on_feral() {
+    let r = solve(&mut UnevaluableAwayFromStart, IpmSettings::default());
+    // a failure, which is what the fallback re-runs when faer refused a matrix
+    assert_eq!(r.status, Status::Failed, "{}", r.message);
+    assert!(!r.message.contains("re-solved"), "{}", r.message);
+    assert!(r.message.contains("outside the model's range"), "{}", r.message);
+}
