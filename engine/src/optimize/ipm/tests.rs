@@ -339,5 +339,9 @@ fn a_failure_faer_took_no_part_in_is_not_repeated_on_feral() {
     // a failure, which is what the fallback re-runs when faer refused a matrix
     assert_eq!(r.status, Status::Failed, "{}", r.message);
     assert!(!r.message.contains("re-solved"), "{}", r.message);
-    assert!(r.message.contains("outside the model's range"), "{}", r.message);
+    assert!(
+        r.message.contains("outside the model's range"),
+        "{}",
+        r.message
+    );
 }
