@@ -207,84 +207,33 @@ fn the_iteration_limit_is_a_status() {
     assert_eq!(r.status, Status::MaxIterations, "{}", r.message);
 }
 
-/// HS071 whose Hessian is NaN at its second evaluation: the faer backend refuses
-/// the matrix, and the solve is taken again from the start on FERAL, where the Hessian is
-/// finite again.
-struct NanHessianOnce {
-    calls: usize,
+/// HS071 with a fault: a NaN in its Hessian at one evaluation (the faer backend then refuses
+/// the KKT matrix, and the solve is taken again from the start on FERAL, where the Hessian is
+/// finite again), or constraints that cannot be evaluated away from the start.
+struct Faulty {
+    nan_hessian_at: Option<usize>,
+    only_at_start: bool,
+    hessians: usize,
 }
 
-impl Nlp for NanHessianOnce {
-    fn num_variables(&self) -> usize {
-        Hs071.num_variables()
-    }
-    fn num_constraints(&self) -> usize {
-        Hs071.num_constraints()
-    }
-    fn variable_bounds(&self) -> (Vec<f64>, Vec<f64>) {
-        Hs071.variable_bounds()
-    }
-    fn constraint_bounds(&self) -> (Vec<f64>, Vec<f64>) {
-        Hs071.constraint_bounds()
-    }
-    fn initial_point(&self) -> Vec<f64> {
-        Hs071.initial_point()
-    }
-    fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
-        Hs071.objective(x)
-    }
-    fn gradient(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
-        Hs071.gradient(x, g)
-    }
-    fn constraints(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
-        Hs071.constraints(x, g)
-    }
-    fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
-        Hs071.jacobian_structure()
-    }
-    fn jacobian_values(&mut self, x: &[f64], v: &mut [f64]) -> Result<(), EvalError> {
-        Hs071.jacobian_values(x, v)
-    }
-    fn hessian_structure(&self) -> Option<(Vec<usize>, Vec<usize>)> {
-        Hs071.hessian_structure()
-    }
-    fn hessian_values(
-        &mut self,
-        x: &[f64],
-        of: f64,
-        l: &[f64],
-        v: &mut [f64],
-    ) -> Result<(), EvalError> {
-        self.calls += 1;
-        Hs071.hessian_values(x, of, l, v)?;
-        if self.calls == 2 {
-            v[0] = f64::NAN;
+impl Faulty {
+    fn nan_hessian_at(call: usize) -> Self {
+        Self {
+            nan_hessian_at: Some(call),
+            only_at_start: false,
+            hessians: 0,
         }
-        Ok(())
+    }
+    fn unevaluable_away_from_start() -> Self {
+        Self {
+            nan_hessian_at: None,
+            only_at_start: true,
+            hessians: 0,
+        }
     }
 }
 
-#[test]
-fn a_solve_that_fails_on_faer_is_taken_again_on_feral() {
-    let mut nlp = NanHessianOnce { calls: 0 };
-    let r = solve(&mut nlp, IpmSettings::default());
-    assert_eq!(r.status, Status::Converged, "{}", r.message);
-    assert!(
-        r.message.contains("re-solved with linear_solver feral"),
-        "{}",
-        r.message
-    );
-    assert!((r.point.objective - 17.014017140224134).abs() < 1e-6);
-    // the iterations of both solves are counted, and faer's work before it gave up
-    assert!(r.iterations > 8, "{}", r.iterations);
-    let ls = r.linear_solver.expect("faer factored before the NaN");
-    assert!(ls.factorizations >= 1 && ls.solver == "faer", "{ls:?}");
-}
-
-/// HS071 whose constraints cannot be evaluated away from the start: every trial point fails.
-struct UnevaluableAwayFromStart;
-
-impl Nlp for UnevaluableAwayFromStart {
+impl Nlp for Faulty {
     fn num_variables(&self) -> usize {
         Hs071.num_variables()
     }
@@ -308,7 +257,7 @@ impl Nlp for UnevaluableAwayFromStart {
     }
     fn constraints(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
         let start = Hs071.initial_point();
-        if x.iter().zip(&start).any(|(a, b)| (a - b).abs() > 1e-3) {
+        if self.only_at_start && x.iter().zip(&start).any(|(a, b)| (a - b).abs() > 1e-3) {
             return Err(EvalError::new("g", "outside the model's range"));
         }
         Hs071.constraints(x, g)
@@ -329,13 +278,38 @@ impl Nlp for UnevaluableAwayFromStart {
         l: &[f64],
         v: &mut [f64],
     ) -> Result<(), EvalError> {
-        Hs071.hessian_values(x, of, l, v)
+        self.hessians += 1;
+        Hs071.hessian_values(x, of, l, v)?;
+        if self.nan_hessian_at == Some(self.hessians) {
+            v[0] = f64::NAN;
+        }
+        Ok(())
     }
 }
 
 #[test]
+fn a_solve_that_fails_on_faer_is_taken_again_on_feral() {
+    let mut nlp = Faulty::nan_hessian_at(2);
+    let r = solve(&mut nlp, IpmSettings::default());
+    assert_eq!(r.status, Status::Converged, "{}", r.message);
+    assert!(
+        r.message.contains("re-solved with linear_solver feral"),
+        "{}",
+        r.message
+    );
+    assert!((r.point.objective - 17.014017140224134).abs() < 1e-6);
+    // the iterations of both solves are counted, and faer's work before it gave up
+    assert!(r.iterations > 8, "{}", r.iterations);
+    let ls = r.linear_solver.expect("faer factored before the NaN");
+    assert!(ls.factorizations >= 1 && ls.solver == "faer", "{ls:?}");
+}
+
+#[test]
 fn a_failure_faer_took_no_part_in_is_not_repeated_on_feral() {
-    let r = solve(&mut UnevaluableAwayFromStart, IpmSettings::default());
+    let r = solve(
+        &mut Faulty::unevaluable_away_from_start(),
+        IpmSettings::default(),
+    );
     // a failure, which is what the fallback re-runs when faer refused a matrix
     assert_eq!(r.status, Status::Failed, "{}", r.message);
     assert!(!r.message.contains("re-solved"), "{}", r.message);
