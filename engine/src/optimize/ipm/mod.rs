@@ -35,8 +35,6 @@ pub struct Ipm {
     /// The faer backends' work, summed over every backend pounce built (its restoration phase
     /// builds its own).
     kkt: Rc<RefCell<faer_kkt::FaerLdltStats>>,
-    /// pounce's return code of the last solve.
-    last_code: Option<ApplicationReturnStatus>,
 }
 
 impl Ipm {
@@ -197,23 +195,20 @@ impl Optimizer for Ipm {
         let solver = self.settings.linear_solver;
         let refused = |s: &faer_kkt::FaerLdltStats| s.singular + s.fatal;
         let before = refused(&self.kkt.borrow());
-        let outcome = self.solve_with(nlp, observe, solver);
+        let (outcome, code) = self.solve_with(nlp, observe, solver);
         // faer pivots within supernodes only; a solve that failed after faer refused a matrix
         // (singular or unusable) is re-run on FERAL, which also delays pivots across them. A
         // failure that faer took no part in (a restoration phase that found no feasible
         // point, an evaluation error) would only repeat on FERAL, so it is reported as it is.
         let implicated = refused(&self.kkt.borrow()) > before
-            || matches!(
-                self.last_code,
-                Some(ApplicationReturnStatus::ErrorInStepComputation)
-            );
+            || matches!(code, Some(ApplicationReturnStatus::ErrorInStepComputation));
         match outcome {
             StepOutcome::Concluded {
                 status: Status::Failed,
                 message,
                 iterations,
             } if solver == LinearSolver::Faer && implicated => {
-                match self.solve_with(nlp, observe, LinearSolver::Feral) {
+                match self.solve_with(nlp, observe, LinearSolver::Feral).0 {
                     StepOutcome::Concluded {
                         status,
                         message: again,
@@ -273,13 +268,14 @@ impl Optimizer for Ipm {
 }
 
 impl Ipm {
-    /// One whole interior-point solve on the KKT backend `solver`.
+    /// One whole interior-point solve on the KKT backend `solver`, with pounce's return code
+    /// (none when the solver could not be set up).
     fn solve_with(
         &mut self,
         nlp: &mut dyn Nlp,
         observe: &mut dyn FnMut(IterationRecord),
         solver: LinearSolver,
-    ) -> StepOutcome {
+    ) -> (StepOutcome, Option<ApplicationReturnStatus>) {
         let exact = match self.settings.hessian {
             HessianMode::LimitedMemory => false,
             _ => nlp.hessian_structure().is_some(),
@@ -310,11 +306,12 @@ impl Ipm {
             Ok(()) => Some(app.optimize_tnlp(Rc::clone(&shared) as Rc<RefCell<dyn TNLP>>)),
             Err(e) => {
                 shared.borrow_mut().detach();
-                return StepOutcome::Concluded {
+                let failed = StepOutcome::Concluded {
                     status: Status::Failed,
                     message: e,
                     iterations: 0,
                 };
+                return (failed, None);
             }
         };
         drop(app);
@@ -323,7 +320,6 @@ impl Ipm {
         self.counts.0 += bridge.function_evaluations;
         self.counts.1 += bridge.gradient_evaluations;
         let code = code.unwrap_or(ApplicationReturnStatus::InternalError);
-        self.last_code = Some(code);
         let mut message = format!("ipm: {code:?} after {} iterations", bridge.iterations);
         if let (Some(e), false) = (
             &bridge.last_error,
@@ -347,11 +343,12 @@ impl Ipm {
                 max_violation,
             });
         }
-        StepOutcome::Concluded {
+        let outcome = StepOutcome::Concluded {
             status: status_of(code),
             message,
             iterations,
-        }
+        };
+        (outcome, Some(code))
     }
 }
 
