@@ -9,6 +9,11 @@
 //! below SPA's own (tested against direct SPA over the design day). The azimuth is unwrapped
 //! before interpolating, so it passes north at night without a jump of 360°.
 //!
+//! The table is kept once per process for each distinct set of options ([`SunTable::for_site`]):
+//! a receding horizon builds its model afresh for every horizon, 576 a day, and each table is
+//! 2,162 SPA evaluations, which came to 3.4 % of the whole path's time when each one was
+//! tabulated again.
+//!
 //! Time is the input, in seconds after the start of the table (local standard midnight of
 //! `date` by default); zenith and azimuth (from North, clockwise) are outputs in radians.
 
@@ -17,6 +22,7 @@ use serde::Deserialize;
 use solar_positioning::time::JulianDate;
 use solar_positioning::{Location, RefractionCorrection, SolarPositions};
 use solstice_engine::prelude::*;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Options of `solar.position`; the defaults are the paper's site and design day.
 #[derive(Clone, Debug, Deserialize, JsonSchema)]
@@ -84,13 +90,94 @@ pub fn spa(options: &PositionOptions, seconds_after_midnight: f64) -> Result<(f6
     Ok((position.zenith_angle(), position.azimuth()))
 }
 
+/// The sun's zenith and unwrapped azimuth at every node of a day's table, radians.
+#[derive(Debug, PartialEq)]
+pub struct SunTable {
+    /// Zenith at each node, from one step before local midnight.
+    pub zenith: Vec<f64>,
+    /// Azimuth at each node, unwrapped (no jump of 2π between neighbours).
+    pub azimuth: Vec<f64>,
+}
+
+/// How many tables the process keeps (a run uses one site and day; a few leave room for tests
+/// and sweeps over sites).
+const KEPT_TABLES: usize = 8;
+
+/// The kept tables, each with the key of its options ([`site_key`]), oldest first.
+type KeptTables = Mutex<Vec<(Vec<u64>, Arc<SunTable>)>>;
+
+impl SunTable {
+    /// Tabulates SPA over the day for these options.
+    pub fn tabulate(options: &PositionOptions) -> Result<Self, String> {
+        // one node before midnight too, so that a trajectory starting at 0 can be differenced
+        let n = (options.span / options.step).ceil() as usize + 2;
+        let (mut zenith, mut azimuth) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for k in 0..n {
+            let (z, a) = spa(options, (k as f64 - 1.0) * options.step)?;
+            zenith.push(z.to_radians());
+            let mut a = a.to_radians();
+            if let Some(&prev) = azimuth.last() {
+                let turn = std::f64::consts::TAU;
+                while a - prev > std::f64::consts::PI {
+                    a -= turn;
+                }
+                while prev - a > std::f64::consts::PI {
+                    a += turn;
+                }
+            }
+            azimuth.push(a);
+        }
+        Ok(Self { zenith, azimuth })
+    }
+
+    /// The table for these options, tabulated on first use and shared after (the most recent
+    /// [`KEPT_TABLES`] sets of options are kept). Options are the same when every number is
+    /// the same bit for bit.
+    pub fn for_site(options: &PositionOptions) -> Result<Arc<Self>, String> {
+        static TABLES: OnceLock<KeptTables> = OnceLock::new();
+        let key = site_key(options);
+        let tables = TABLES.get_or_init(|| Mutex::new(Vec::new()));
+        if let Ok(kept) = tables.lock() {
+            if let Some((_, t)) = kept.iter().find(|(k, _)| *k == key) {
+                return Ok(t.clone());
+            }
+        }
+        let table = Arc::new(Self::tabulate(options)?);
+        if let Ok(mut kept) = tables.lock() {
+            if kept.len() >= KEPT_TABLES {
+                kept.remove(0);
+            }
+            kept.push((key, table.clone()));
+        }
+        Ok(table)
+    }
+}
+
+/// Every option that shapes the table, as bits.
+fn site_key(o: &PositionOptions) -> Vec<u64> {
+    let mut key = vec![
+        o.latitude.to_bits(),
+        o.longitude.to_bits(),
+        o.height.to_bits(),
+        o.timezone.to_bits(),
+        o.delta_t.to_bits(),
+        o.step.to_bits(),
+        o.span.to_bits(),
+    ];
+    key.extend(o.date.iter().map(|&d| d as i64 as u64));
+    match o.refraction {
+        Some([p, t]) => key.extend([1, p.to_bits(), t.to_bits()]),
+        None => key.push(0),
+    }
+    key
+}
+
 /// The component.
 #[derive(Clone, Debug)]
 pub struct Position {
     options: PositionOptions,
-    /// Zenith and unwrapped azimuth at every table node, radians.
-    zenith: Vec<f64>,
-    azimuth: Vec<f64>,
+    /// The day's table, shared with every other component of the same site and day.
+    table: Arc<SunTable>,
     handles: Option<(Input, Output, Output)>,
 }
 
@@ -112,28 +199,10 @@ impl Position {
                 options.step, options.span
             ));
         }
-        // one node before midnight too, so that a trajectory starting at 0 can be differenced
-        let n = (options.span / options.step).ceil() as usize + 2;
-        let (mut zenith, mut azimuth) = (Vec::with_capacity(n), Vec::with_capacity(n));
-        for k in 0..n {
-            let (z, a) = spa(&options, (k as f64 - 1.0) * options.step)?;
-            zenith.push(z.to_radians());
-            let mut a = a.to_radians();
-            if let Some(&prev) = azimuth.last() {
-                let turn = std::f64::consts::TAU;
-                while a - prev > std::f64::consts::PI {
-                    a -= turn;
-                }
-                while prev - a > std::f64::consts::PI {
-                    a += turn;
-                }
-            }
-            azimuth.push(a);
-        }
+        let table = SunTable::for_site(&options)?;
         Ok(Self {
             options,
-            zenith,
-            azimuth,
+            table,
             handles: None,
         })
     }
@@ -199,8 +268,8 @@ impl ExplicitComponent for Position {
             .handles
             .ok_or_else(|| ComputeError::new("setup not run"))?;
         for (k, &tk) in i[t].iter().enumerate() {
-            o[z][k] = self.interpolate(&self.zenith, tk)?;
-            o[a][k] = self.interpolate(&self.azimuth, tk)?;
+            o[z][k] = self.interpolate(&self.table.zenith, tk)?;
+            o[a][k] = self.interpolate(&self.table.azimuth, tk)?;
         }
         Ok(())
     }
@@ -241,9 +310,9 @@ mod tests {
         let mut t = 0.0;
         while t < 86_400.0 {
             let (z, a) = spa(&options, t).unwrap();
-            let zi = sun.interpolate(&sun.zenith, t).unwrap().to_degrees();
+            let zi = sun.interpolate(&sun.table.zenith, t).unwrap().to_degrees();
             let ai = sun
-                .interpolate(&sun.azimuth, t)
+                .interpolate(&sun.table.azimuth, t)
                 .unwrap()
                 .to_degrees()
                 .rem_euclid(360.0);
@@ -252,6 +321,34 @@ mod tests {
             t += 7.0;
         }
         assert!(worst < 0.005, "largest difference {worst}°");
+    }
+
+    /// The shared table is the one a fresh tabulation gives, components of one site and day
+    /// share it, and another day or height gets its own.
+    #[test]
+    fn components_of_one_site_and_day_share_one_table() {
+        let options = PositionOptions::default();
+        let (a, b) = (
+            Position::new(options.clone()).unwrap(),
+            Position::new(options.clone()).unwrap(),
+        );
+        assert!(Arc::ptr_eq(&a.table, &b.table));
+        assert_eq!(*a.table, SunTable::tabulate(&options).unwrap());
+        for other in [
+            PositionOptions {
+                date: [2017, 6, 21],
+                ..options.clone()
+            },
+            PositionOptions {
+                height: 20_000.0,
+                ..options.clone()
+            },
+        ] {
+            let c = Position::new(other.clone()).unwrap();
+            assert!(!Arc::ptr_eq(&a.table, &c.table));
+            assert_eq!(*c.table, SunTable::tabulate(&other).unwrap());
+            assert_ne!(c.table.zenith, a.table.zenith);
+        }
     }
 
     /// SMARTS's own sun position at 20 km over Albuquerque on 2016-12-21 (the reference folder's
