@@ -182,6 +182,37 @@ optimizer: { type: ipm, tolerance: 1.0e-10, max_iterations: 200 }
     assert_eq!(horizons.len(), 10);
     assert_eq!(horizons[5]["attempts"], 1);
     assert_eq!(horizons[6]["attempts"], 3);
+    // each failed solve is on the record, with its rung, span and cost; one that converged at
+    // once has none
+    assert!(horizons[5].get("failed_attempts").is_none());
+    let failed = horizons[6]["failed_attempts"].as_array().unwrap();
+    let rungs: Vec<&str> = failed.iter().map(|f| f["rung"].as_str().unwrap()).collect();
+    assert_eq!(
+        rungs,
+        ["shifted warm start", "shifted primal, fresh barrier"],
+        "{failed:?}"
+    );
+    assert!(failed
+        .iter()
+        .all(|f| f["steps"] == 50 && f["status"] != "converged"));
+    assert!(failed
+        .iter()
+        .all(|f| f["wall_time_s"].as_f64().unwrap() > 0.0));
+    let on_record: usize = horizons
+        .iter()
+        .map(|h| {
+            h.get("failed_attempts")
+                .map_or(0, |f| f.as_array().unwrap().len())
+        })
+        .sum();
+    assert_eq!(
+        r.metrics["failed_attempts"].as_u64().unwrap() as usize,
+        on_record
+    );
+    assert!(
+        on_record >= 2 * 4,
+        "horizons 7 to 10 each failed both rungs first"
+    );
     assert_eq!(horizons[5]["steps"], 50);
     assert_eq!(horizons[6]["steps"], 40);
     assert_eq!(horizons[9]["steps"], 10);

@@ -44,6 +44,22 @@ struct HorizonRecord {
     steps: usize,
     iterations: usize,
     wall_time_s: f64,
+    /// The solves that failed before the one that converged, in the order of the ladder.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    failed_attempts: Vec<FailedAttempt>,
+}
+
+/// A solve of a horizon that did not converge, and what it cost.
+#[derive(Clone, Debug, serde::Serialize)]
+struct FailedAttempt {
+    /// The ladder's rung, as the failure message names it.
+    rung: &'static str,
+    /// The steps it spanned (fewer than the horizon's on the cut rung).
+    steps: usize,
+    status: String,
+    message: String,
+    iterations: usize,
+    wall_time_s: f64,
 }
 
 /// Runs the chain of horizons.
@@ -131,6 +147,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         let mut outcome = None;
         let mut attempts = 0;
         let mut tried: Vec<String> = Vec::new();
+        let mut failed_attempts = Vec::new();
         // the simulated tail of the shifted start, flown once for every rung that shifts
         let mut tail: Option<Result<indexmap::IndexMap<String, Vec<f64>>, String>> = None;
         let (mut steps, mut last) = (full, start + full == total);
@@ -265,6 +282,14 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                     outcome = Some(Ok((sub, report)));
                     break;
                 }
+                failed_attempts.push(FailedAttempt {
+                    rung: RUNGS[attempt.min(4)],
+                    steps,
+                    status: report.status.clone(),
+                    message: report.message.clone(),
+                    iterations: report.iterations,
+                    wall_time_s: report.wall_time_s,
+                });
                 tried.push(format!(
                     "{}{}: {} ({})",
                     if pass > 0 {
@@ -323,6 +348,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                     steps,
                     iterations: report.iterations,
                     wall_time_s: wall,
+                    failed_attempts: std::mem::take(&mut failed_attempts),
                 });
                 previous = Some(values);
                 previous_steps = steps;
@@ -370,6 +396,13 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
     );
     if options.verbose {
         println!("time in the horizons' solves: {}", breakdown.summary());
+        let m = &report.metrics;
+        println!(
+            "failed attempts before a horizon converged: {} ({} iterations, {:.1} s)",
+            m["failed_attempts"],
+            m["failed_attempt_iterations"],
+            m["failed_attempt_time_s"].as_f64().unwrap_or(0.0)
+        );
     }
     if let Some(metrics) = report.metrics.as_object_mut() {
         metrics.insert("time_breakdown".into(), json!(breakdown));
@@ -769,6 +802,7 @@ fn finish(
         })
         .fold(0.0f64, |m, v| m.max(v.abs()));
     let iterations = records.iter().map(|r| r.iterations).sum();
+    let failed: Vec<&FailedAttempt> = records.iter().flat_map(|r| &r.failed_attempts).collect();
     let mut report =
         super::mdf::base_report(problem, problem.spec.optimizer.name(), &status, message);
     report.iterations = iterations;
@@ -779,6 +813,11 @@ fn finish(
         // counted from 1, as the progress line counts
         "failed_horizon": failure.as_ref().map(|f| f.0 + 1),
         "flown_until_s": flown_until,
+        // what the ladder cost: the converged horizons' failed solves (a horizon that failed
+        // every rung is in the failure message)
+        "failed_attempts": failed.len(),
+        "failed_attempt_iterations": failed.iter().map(|f| f.iterations).sum::<usize>(),
+        "failed_attempt_time_s": failed.iter().map(|f| f.wall_time_s).sum::<f64>(),
     });
     report.timeseries = timeseries;
     report
