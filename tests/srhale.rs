@@ -500,6 +500,28 @@ mod combined {
         assert!(list("J_table").windows(2).all(|w| w[1] > w[0]));
         let eta = list("eta_table");
         assert!(eta.iter().cloned().fold(0.0, f64::max) > 0.7, "{eta:?}");
+        // the motor's peaks over the path against the ratings the design sized it for: the
+        // ratios are the path's peak current and motor power over the design's ratings
+        for (ratio, peak, rating) in [
+            ("peak_current_over_rated", "peak_current_a", "I_rated"),
+            ("peak_power_over_rated", "peak_motor_power_w", "P_rated"),
+        ] {
+            let (ratio, peak, rating) = (
+                m[ratio].as_f64().unwrap(),
+                m[peak].as_f64().unwrap(),
+                m[rating].as_f64().unwrap(),
+            );
+            assert!(peak > 0.0 && rating > 0.0, "{peak}, {rating}");
+            assert!((ratio - peak / rating).abs() < 1e-12, "{ratio}");
+        }
+        let current = ts.columns.iter().position(|c| c == "current").unwrap();
+        let flown_peak = ts
+            .rows
+            .iter()
+            .map(|row| row[current])
+            .filter(|v| v.is_finite())
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert_eq!(m["peak_current_a"].as_f64().unwrap(), flown_peak);
         // the propulsion design as one object
         let p = &m["propulsion"];
         assert_eq!(p["Kv"], m["Kv"]);

@@ -34,6 +34,9 @@ quantities:
   Rtip: null
   Kv: null
   I0: null
+  # the motor's ratings the design sized it for (its peak over the kept bins)
+  I_rated: null
+  P_rated: null
 # the path's end-of-day energy repeats only to about 0.3 % when the mass moves by 1e-6
 # (6.441, 6.419, 6.430 kWh over three sweeps of the shortened day, each receding horizon
 # landing on a slightly different local optimum), so a tighter tolerance would chase that
@@ -96,6 +99,8 @@ subproblems:
       twist: design_variables.twist
       Kv: design_variables.Kv
       I0: design_variables.I0
+      I_rated: design_variables.I_rated
+      P_rated: design_variables.P_rated
       R0: "first(outputs.R0)"
       propulsion_mass: outputs.propulsion_mass
       propulsion_day_energy_mj: outputs.day_energy_mj
@@ -142,6 +147,9 @@ subproblems:
       night_speed_ms: "last(finite(timeseries.V))"
       night_thrust_n: "last(finite(timeseries.thrust))"
       flight_modes: metrics.flight_modes
+      # the motor's peaks over the flown day, against the ratings the design sized it for
+      peak_current_a: "max(finite(timeseries.current))"
+      peak_motor_power_w: "max(finite(timeseries.P_motor))"
     derived:
       # the figure quoted is the one that flies (the issue's rule): the collocation's end of
       # day corrected by the restarted RK4 replay's summed window differences. The one-element
@@ -150,6 +158,10 @@ subproblems:
       collocation_end_of_day_energy_kwh: "end_of_day_energy_j/3.6e6"
       end_of_day_energy_kwh: "(end_of_day_energy_j + replayed_energy_difference_j)/3.6e6"
       min_battery_kwh: "min_battery_j/3.6e6"
+      # above 1: the path flies the motor past what its mass was sized for (the design sizes
+      # it at the kept bins' peak; the path has no rating constraint, as in the paper)
+      peak_current_over_rated: "peak_current_a/I_rated"
+      peak_power_over_rated: "peak_motor_power_w/P_rated"
       # the day's collected energy (about: a mean over the collocation nodes)
       solar_energy_kwh: "mean_solar_w*(flown_until_s - flown_from_s)/3.6e6"
       # the replay's error against the day's collected energy (the issue's 0.5 % rule) and

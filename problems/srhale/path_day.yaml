@@ -37,7 +37,7 @@ phase:
     - name: motor
       type: motor.dc_first_order
       options: { sizing: false }
-      promotes: [torque, omega, Kv, I0, current]
+      promotes: [torque, omega, Kv, I0, current, P_motor]
     - name: bus
       type: expr
       options:
@@ -94,7 +94,7 @@ inputs:
   I0: 1.0                 # A
 connections:
   - { from: motor.P_propulsion, to: P_one_motor }
-outputs: [E_total, soc, P_solar, P_propulsion, P_total, thrust, J, CL, current, zenith]
+outputs: [E_total, soc, P_solar, P_propulsion, P_total, thrust, J, CL, current, P_motor, zenith]
 # the paper's four modes, read off the optimized path: a stretch under 15 minutes (a phugoid's
 # swing) joins its neighbour
 flight_modes:
