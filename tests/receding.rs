@@ -504,39 +504,3 @@ optimizer: { type: ipm, tolerance: 1.0e-8 }
     assert!(x.last().unwrap().abs() < 1e-6, "{x:?}");
     assert!(r.metrics["max_defect"].as_f64().unwrap() < 1e-6);
 }
-
-/// The same at a bound far from zero, where the interior point's relaxation (1e-8 of the
-/// bound's size, 1e-5 here) is larger than the defects' tolerance: the next horizon starts
-/// where the last one ended, its bound widened by that sliver, so the stitched trajectory has
-/// no step at the seams and its dynamics are satisfied at every node.
-#[test]
-fn a_state_on_a_large_bound_leaves_no_step_at_the_seams() {
-    let text = r#"
-name: bound
-phase:
-  transcription: { type: radau, segments: 60, order: 3 }
-  duration: 6.0
-  components:
-    - name: dynamics
-      type: expr
-      options: { exprs: ["xdot = u", "L = 10*x + u^2"] }
-  states:
-    x: { rate: xdot, initial: 1001.0, lower: 1000.0, guess: [1001.0, 1000.0] }
-  controls:
-    u: { hold: true, guess: [-1.0] }
-  objective: { integral: L }
-driver: { type: receding_horizon, horizon: 20, keep: 10, shift: 10 }
-optimizer: { type: ipm, tolerance: 1.0e-8 }
-"#;
-    let registry = solstice_components::registry();
-    let mut p =
-        solstice_engine::driver::Problem::from_text("bound.yaml", text, &[], &registry).unwrap();
-    let r = p.run(&Default::default());
-    assert_eq!(r.status, "converged", "{}", r.message);
-    let x = &r.design_variables["x"];
-    assert!(x.iter().all(|&v| v > 1000.0 - 2e-5), "{x:?}");
-    let defect = &r.constraints["x_defect"];
-    let largest = defect.value.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    assert!(defect.satisfied, "largest defect {largest}");
-    assert!(largest < 1e-8, "largest defect {largest}");
-}

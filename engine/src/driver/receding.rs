@@ -165,26 +165,14 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             for (k, s) in ph.states.values_mut().enumerate() {
                 if index > 0 {
                     // the interior point relaxes bounds by about 1e-8 relative (IPOPT's
-                    // bound_relax_factor), so the carried state may sit just outside its bound.
-                    // The horizon starts from it as it is, its bound widened by that sliver:
-                    // put back on the bound, it would leave a step in the stitched trajectory
-                    // (1e-4 m at an 18 km floor, over the defects' tolerance). A state further
-                    // out than ten times the relaxation is put back on the bound.
-                    let v = current[k];
-                    let sliver = |b: f64| 1e-7 * b.abs().max(1.0);
-                    let lower = s.lower.unwrap_or(f64::NEG_INFINITY);
-                    let upper = s.upper.unwrap_or(f64::INFINITY);
-                    if v < lower && lower - v <= sliver(lower) {
-                        s.lower = Some(v);
-                    } else if v > upper && v - upper <= sliver(upper) {
-                        s.upper = Some(v);
-                    }
+                    // bound_relax_factor), so the carried state may sit just outside its bound;
+                    // it is put back on it, or the next horizon could not be posed
                     let lower = s.lower.unwrap_or(f64::NEG_INFINITY);
                     let upper = s.upper.unwrap_or(f64::INFINITY);
                     s.initial = Some(if lower <= upper {
-                        v.clamp(lower, upper)
+                        current[k].clamp(lower, upper)
                     } else {
-                        v
+                        current[k]
                     });
                 }
                 if !last {
