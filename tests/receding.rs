@@ -504,3 +504,53 @@ optimizer: { type: ipm, tolerance: 1.0e-8 }
     assert!(x.last().unwrap().abs() < 1e-6, "{x:?}");
     assert!(r.metrics["max_defect"].as_f64().unwrap() < 1e-6);
 }
+
+/// A later horizon's first node is the last horizon's kept end, where the stitched trajectory
+/// flies the last horizon's step control. Radau gives that node the new horizon's first step
+/// control instead, so its path constraints there must not bind it. Here the speed limit dips
+/// to 1 at t = 1 s alone, the end of the 10th step (and the seam between the first two
+/// horizons), and is 3 everywhere else: the all-at-once optimum flies u = 1 in the 10th step and
+/// 3 in the 11th. With the first node's constraints kept, the second horizon would cap the 11th
+/// at 1 as well.
+#[test]
+fn a_later_horizons_first_node_does_not_bind_its_first_control() {
+    let text = r#"
+name: seam
+phase:
+  transcription: { type: radau, segments: 30, order: 3 }
+  duration: 3.0
+  components:
+    - name: dynamics
+      type: expr
+      options:
+        exprs: ["xdot = u", "margin = 3 - 2*exp(-(time - 1)^2/1e-5) - u"]
+        variables: { time: { units: s } }
+  states:
+    x: { rate: xdot, initial: 0.0, guess: [0.0, 6.0] }
+  controls:
+    u: { hold: true, lower: 0.0, upper: 5.0, guess: [2.0] }
+  path_constraints:
+    margin: { lower: 0.0 }
+  objective: { final: x, maximize: true }
+optimizer: { type: ipm, tolerance: 1.0e-10 }
+"#;
+    let registry = solstice_components::registry();
+    let mut u = Vec::new();
+    for driver in [
+        "driver: { type: receding_horizon, horizon: 20, keep: 10, shift: 10 }",
+        "driver: { type: monolithic }",
+    ] {
+        let text = format!("{text}{driver}\n");
+        let mut p = solstice_engine::driver::Problem::from_text("seam.yaml", &text, &[], &registry)
+            .unwrap();
+        let r = p.run(&Default::default());
+        assert_eq!(r.status, "converged", "{driver}: {}", r.message);
+        u.push(r.design_variables["u_segments"].clone());
+    }
+    let (receding, all_at_once) = (&u[0], &u[1]);
+    assert!((all_at_once[9] - 1.0).abs() < 1e-6, "{all_at_once:?}");
+    assert!((all_at_once[10] - 3.0).abs() < 1e-6, "{all_at_once:?}");
+    for (k, (a, b)) in receding.iter().zip(all_at_once).enumerate() {
+        assert!((a - b).abs() < 1e-6, "step {k}: {a} against {b}");
+    }
+}

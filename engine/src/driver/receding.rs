@@ -246,6 +246,9 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                         break;
                     }
                 };
+                if index > 0 && phase.controls.values().all(|c| c.hold) {
+                    free_first_node(&mut sub, &phase);
+                }
                 if shifted_primal {
                     if let Some(prev) = &previous {
                         let added = steps.saturating_sub(previous_steps.saturating_sub(rh.shift));
@@ -650,6 +653,24 @@ fn simulated_tail(
         held,
         &wanted,
     )
+}
+
+/// Lifts the path constraints at a later horizon's first node, when every control is held per
+/// step. Its state is the last horizon's kept end, fixed, and there the stitched trajectory
+/// flies the last horizon's step control, under which that horizon already met them. This horizon's first node takes its first step's
+/// control instead (Radau collocates every node but the first), so its path constraints there
+/// would bind a control the trajectory never flies at that node. At a seam on the edge (the
+/// sunset dive, at the flight-path angle's bound and the circle's edge), they can leave the
+/// horizon with no feasible point.
+fn free_first_node(sub: &mut Problem, phase: &crate::spec::PhaseSpec) {
+    for c in sub.targets.constraints.iter_mut() {
+        if phase.path_constraints.contains_key(&c.name) {
+            if let (Some(l), Some(u)) = (c.lower.first_mut(), c.upper.first_mut()) {
+                *l = f64::NEG_INFINITY;
+                *u = f64::INFINITY;
+            }
+        }
+    }
 }
 
 /// Sets the horizon's state and control guesses to the previous solution shifted by `shift`
