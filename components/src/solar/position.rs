@@ -25,7 +25,7 @@ use solstice_engine::prelude::*;
 use std::sync::{Arc, Mutex, OnceLock};
 
 /// Options of `solar.position`; the defaults are the paper's site and design day.
-#[derive(Clone, Debug, Deserialize, JsonSchema)]
+#[derive(Clone, Debug, PartialEq, Deserialize, JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct PositionOptions {
     /// Latitude, degrees north.
@@ -103,8 +103,8 @@ pub struct SunTable {
 /// and sweeps over sites).
 const KEPT_TABLES: usize = 8;
 
-/// The kept tables, each with the key of its options ([`site_key`]), oldest first.
-type KeptTables = Mutex<Vec<(Vec<u64>, Arc<SunTable>)>>;
+/// The kept tables, each with the options it was tabulated for, oldest first.
+type KeptTables = Mutex<Vec<(PositionOptions, Arc<SunTable>)>>;
 
 impl SunTable {
     /// Tabulates SPA over the day for these options.
@@ -131,14 +131,12 @@ impl SunTable {
     }
 
     /// The table for these options, tabulated on first use and shared after (the most recent
-    /// [`KEPT_TABLES`] sets of options are kept). Options are the same when every number is
-    /// the same bit for bit.
+    /// [`KEPT_TABLES`] sets of options are kept).
     pub fn for_site(options: &PositionOptions) -> Result<Arc<Self>, String> {
         static TABLES: OnceLock<KeptTables> = OnceLock::new();
-        let key = site_key(options);
         let tables = TABLES.get_or_init(|| Mutex::new(Vec::new()));
         if let Ok(kept) = tables.lock() {
-            if let Some((_, t)) = kept.iter().find(|(k, _)| *k == key) {
+            if let Some((_, t)) = kept.iter().find(|(o, _)| o == options) {
                 return Ok(t.clone());
             }
         }
@@ -147,29 +145,10 @@ impl SunTable {
             if kept.len() >= KEPT_TABLES {
                 kept.remove(0);
             }
-            kept.push((key, table.clone()));
+            kept.push((options.clone(), table.clone()));
         }
         Ok(table)
     }
-}
-
-/// Every option that shapes the table, as bits.
-fn site_key(o: &PositionOptions) -> Vec<u64> {
-    let mut key = vec![
-        o.latitude.to_bits(),
-        o.longitude.to_bits(),
-        o.height.to_bits(),
-        o.timezone.to_bits(),
-        o.delta_t.to_bits(),
-        o.step.to_bits(),
-        o.span.to_bits(),
-    ];
-    key.extend(o.date.iter().map(|&d| d as i64 as u64));
-    match o.refraction {
-        Some([p, t]) => key.extend([1, p.to_bits(), t.to_bits()]),
-        None => key.push(0),
-    }
-    key
 }
 
 /// The component.

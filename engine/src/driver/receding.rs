@@ -656,12 +656,12 @@ fn simulated_tail(
 }
 
 /// Lifts the path constraints at a later horizon's first node, when every control is held per
-/// step. Its state is the last horizon's kept end, fixed, and there the stitched trajectory
-/// flies the last horizon's step control, under which that horizon already met them. This horizon's first node takes its first step's
-/// control instead (Radau collocates every node but the first), so its path constraints there
-/// would bind a control the trajectory never flies at that node. At a seam on the edge (the
-/// sunset dive, at the flight-path angle's bound and the circle's edge), they can leave the
-/// horizon with no feasible point.
+/// step. That node's state is the last horizon's kept end, fixed. In the stitched trajectory it
+/// closes the last horizon's step and flies that step's control, under which the last horizon
+/// already met them. In this horizon it opens the first step and takes that step's control, so
+/// its path constraints there would bind a control the trajectory never flies at that node. At
+/// a seam on the edge (the sunset dive, at the flight-path angle's bound and the circle's edge),
+/// they left the horizon with no feasible point.
 fn free_first_node(sub: &mut Problem, phase: &crate::spec::PhaseSpec) {
     for c in sub.targets.constraints.iter_mut() {
         if phase.path_constraints.contains_key(&c.name) {
