@@ -64,18 +64,22 @@ phase:
           E_max: { units: J, shape: [] }
           E_batt: { units: J }
           E_total: { units: J }
+  # every variable scaled to order one (`ref`): with the speed at 30 m/s and the angles at 0.1 rad,
+  # a 6 h chain took 9,164 iterations and 14,245 factorizations against 10,496 and 17,944
+  # unscaled (either one alone gained nothing); with the speed at 10 m/s, the whole day took 6 %
+  # fewer iterations and 13 % fewer factorizations, to an end 0.2 % apart
   states:
     x: { rate: xdot, initial: 3000.0, guess: "3000*cos(0.011693*(t - 26160))", units: m, ref: 1000.0 }
     y: { rate: ydot, initial: 0.0, guess: "3000*sin(0.011693*(t - 26160))", units: m, ref: 1000.0 }
     h: { rate: hdot, initial: 18288.0, lower: 18288.0, upper: 27432.0, guess: [18288.0], units: m, ref: 1000.0 }
-    V: { rate: Vdot, initial: 35.08, lower: 10.0, upper: 100.0, guess: [35.08], units: m/s }
-    gamma: { rate: gammadot, initial: 0.0, lower: -0.0872664626, upper: 0.0872664626, guess: [0.0], units: rad }
+    V: { rate: Vdot, initial: 35.08, lower: 10.0, upper: 100.0, guess: [35.08], units: m/s, ref: 30.0 }
+    gamma: { rate: gammadot, initial: 0.0, lower: -0.0872664626, upper: 0.0872664626, guess: [0.0], units: rad, ref: 0.1 }
     psi: { rate: psidot, initial: 1.5707963268, guess: "pi/2 + 0.011693*(t - 26160)", units: rad }
     # 20 % of E_max = 125 kg · 300 Wh/kg
     E_batt: { rate: E_batt_dot, initial: 2.7e7, lower: 0.0, guess: [2.7e7], units: J, ref: 1.0e7 }
   controls:
-    alpha: { hold: true, lower: -0.0872664626, upper: 0.1483529864, guess: [0.0449476], units: rad, rate_penalty: 1.0 }
-    phi: { hold: true, lower: -0.0872664626, upper: 0.0872664626, guess: [0.0418], units: rad, rate_penalty: 1.0 }
+    alpha: { hold: true, lower: -0.0872664626, upper: 0.1483529864, guess: [0.0449476], units: rad, ref: 0.1, rate_penalty: 1.0 }
+    phi: { hold: true, lower: -0.0872664626, upper: 0.0872664626, guess: [0.0418], units: rad, ref: 0.1, rate_penalty: 1.0 }
     omega: { hold: true, lower: 10.0, upper: 250.0, guess: [90.0], units: rad/s, ref: 100.0, rate_penalty: 1.0e-6 }
     P_battery: { hold: true, guess: [4200.0], units: W, ref: 1000.0 }
   path_constraints:
