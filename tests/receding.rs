@@ -294,6 +294,8 @@ driver: { type: monolithic }
 /// held. On a tracking problem whose optimum is the ramp x = t, u = 1, that tail is the optimum
 /// itself, so every warm-started horizon converges at its first iteration; repeating the last
 /// node instead freezes x over the added steps and costs the interior point several more.
+/// The warm start's pushes are set to 1e-9 here: the defaults (1e-2, better on real chains,
+/// whose shifted starts are never optimal) move even an optimal start off its optimum.
 #[test]
 fn the_simulated_tail_continues_the_trajectory() {
     let text = r#"
@@ -313,7 +315,15 @@ phase:
     u: { hold: true, lower: -3.0, upper: 3.0, guess: [1.0] }
   objective: { integral: L }
 driver: { type: receding_horizon, horizon: 20, keep: 10, shift: 10 }
-optimizer: { type: ipm, tolerance: 1.0e-10 }
+optimizer:
+  type: ipm
+  tolerance: 1.0e-10
+  options:
+    warm_start_bound_push: 1.0e-9
+    warm_start_bound_frac: 1.0e-9
+    warm_start_slack_bound_push: 1.0e-9
+    warm_start_slack_bound_frac: 1.0e-9
+    warm_start_mult_bound_push: 1.0e-9
 "#;
     let registry = solstice_components::registry();
     let mut per_horizon = Vec::new();

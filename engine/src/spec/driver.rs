@@ -416,18 +416,26 @@ impl OptimizerSpec {
     }
 
     /// The same settings, set to start from given multipliers as well as a given point (IPOPT's
-    /// warm-start options: the point is pushed only 1e-9 inside its bounds and the barrier starts
-    /// small, unless the YAML sets them). `sqp` has no such start and is returned unchanged.
+    /// warm-start options, unless the YAML sets them: the point, the slacks and the bound
+    /// multipliers are pushed 1e-2 inside their bounds, and the barrier starts at 1e-2, the
+    /// size of those pushes). `sqp` has no such start and is returned unchanged.
+    ///
+    /// The pushes were 1e-9 before: a shifted start then sits on its active bounds with a
+    /// barrier far above its complementarity, and on the SRHALE day 182 warm starts failed
+    /// (most in the restoration phase at iteration 0) before the ladder's fresh barrier solved
+    /// them. At 1e-2 none failed, and the day took 20,882 iterations against 27,899, to an end
+    /// 0.13 % apart (measured 2026-12-13; 1e-3 and 1e-5 were worse than 1e-9 on a 2 h chain,
+    /// 1e-1 as good as 1e-2).
     pub fn warm_started(&self) -> Self {
         let mut o = self.clone();
         if let OptimizerSpec::Ipm(s) = &mut o {
             s.warm_start = true;
             for (key, value) in [
-                ("warm_start_bound_push", 1e-9),
-                ("warm_start_bound_frac", 1e-9),
-                ("warm_start_slack_bound_push", 1e-9),
-                ("warm_start_slack_bound_frac", 1e-9),
-                ("warm_start_mult_bound_push", 1e-9),
+                ("warm_start_bound_push", 1e-2),
+                ("warm_start_bound_frac", 1e-2),
+                ("warm_start_slack_bound_push", 1e-2),
+                ("warm_start_slack_bound_frac", 1e-2),
+                ("warm_start_mult_bound_push", 1e-2),
                 ("mu_init", 1e-2),
             ] {
                 s.options

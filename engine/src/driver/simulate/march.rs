@@ -46,6 +46,10 @@ pub struct Marcher<'a> {
     pub history: Vec<(usize, f64)>,
     /// (event, time) of every event.
     pub events: Vec<(usize, f64)>,
+    /// The `(t, s)` the model is settled at, with the controls and targets as they are: a
+    /// stage that asks for that point again (the next step's first stage, the settle before
+    /// and after a step) reuses the solution instead of solving the mode once more.
+    settled: Option<(f64, Vec<f64>)>,
 }
 
 impl<'a> Marcher<'a> {
@@ -61,6 +65,7 @@ impl<'a> Marcher<'a> {
             jacobians: 0,
             history: Vec::new(),
             events: Vec::new(),
+            settled: None,
         }
     }
 
@@ -72,14 +77,20 @@ impl<'a> Marcher<'a> {
             .iter_mut()
             .find(|(k, _)| *k == control)
         {
-            h.1 = value;
+            if h.1 != value {
+                h.1 = value;
+                self.settled = None;
+            }
         }
     }
 
     /// Sets the target value of the active mode's equation `equation` (by index) from now on.
     pub fn set_target(&mut self, equation: usize, value: f64) {
         if let Some(e) = self.plan.modes[self.mode].equations.get_mut(equation) {
-            e.1 = value;
+            if e.1.to_bits() != value.to_bits() {
+                e.1 = value;
+                self.settled = None;
+            }
         }
     }
 
@@ -130,7 +141,17 @@ impl<'a> Marcher<'a> {
         };
         let mut f = residual(&plan.model.core);
         let mut scale: Option<Vec<f64>> = None;
+        let converged = |f: &DVector<f64>, rs: &[f64], tolerance: f64| {
+            f.iter().zip(rs).all(|(v, s)| v.abs() <= tolerance * s)
+        };
         for _ in 0..self.settings.max_iterations {
+            // after a step, the residuals are tested before another Jacobian is paid for
+            if scale
+                .as_deref()
+                .is_some_and(|rs| converged(&f, rs, self.settings.tolerance))
+            {
+                return Ok(());
+            }
             self.jacobians += 1;
             let jac = totals
                 .compute(&mut plan.model.core, TotalsMode::Auto)
@@ -150,10 +171,7 @@ impl<'a> Marcher<'a> {
             let merit = |f: &DVector<f64>| -> f64 {
                 f.iter().zip(rs.iter()).map(|(v, s)| (v / s).powi(2)).sum()
             };
-            if f.iter()
-                .zip(rs.iter())
-                .all(|(v, s)| v.abs() <= self.settings.tolerance * s)
-            {
+            if converged(&f, rs, self.settings.tolerance) {
                 return Ok(());
             }
             self.newton_iterations += 1;
@@ -247,10 +265,17 @@ impl<'a> Marcher<'a> {
             .collect()
     }
 
-    /// Sets `(t, s)`, solves the mode and returns the rates.
+    /// Sets `(t, s)`, solves the mode and returns the rates (those of the settled point
+    /// without another solve, if the model is settled there).
     fn derivative(&mut self, t: f64, s: &[f64]) -> Result<Vec<f64>, String> {
+        let here = |p: &(f64, Vec<f64>)| p.0.to_bits() == t.to_bits() && p.1 == s;
+        if self.settled.as_ref().is_some_and(here) {
+            return Ok(self.rates());
+        }
+        self.settled = None;
         self.set_point(t, s);
         self.solve()?;
+        self.settled = Some((t, s.to_vec()));
         Ok(self.rates())
     }
 
@@ -304,6 +329,7 @@ impl<'a> Marcher<'a> {
     /// waits until it has been false.
     pub fn enter(&mut self, mode: usize, t: f64, s: &[f64]) -> Result<(), Interrupt> {
         self.mode = mode;
+        self.settled = None;
         self.record_mode(mode, t);
         self.settle(t, s)
             .map_err(|message| Interrupt::Failure { time: t, message })
