@@ -98,6 +98,34 @@ driver: {{ type: simulate, substeps: {substeps} }}
     assert!((ratio - 16.0).abs() < 1.0, "ratio {ratio}");
 }
 
+/// RK4 evaluates its rates four times a step, and a mode without equations runs the model once
+/// per evaluation. The point a step ends on is where the next one starts, and where the march
+/// settles before and after each step; it is solved once, so 10 steps run the model
+/// 1 + 10 × 4 times (the start, then three inner stages and the end of each step).
+#[test]
+fn rk4_runs_the_model_four_times_a_step() {
+    let text = "name: decay
+phase:
+  transcription: { type: trapezoidal, segments: 10 }
+  duration: 1.0
+  components:
+    - name: ode
+      type: expr
+      options: { exprs: [\"xdot = -x\"], variables: { x: { default: [1.0] } } }
+  states:
+    x: { rate: xdot, initial: 1.0 }
+  objective: { final: x }
+simulation:
+  initial_mode: free
+  modes: { free: {} }
+driver: { type: simulate }
+";
+    let mut p = common::from_text(text).unwrap();
+    let r = p.run(&RunOptions::default());
+    assert_eq!(r.status, "converged", "{}", r.message);
+    assert_eq!(r.counts.model_evaluations, 1 + 10 * 4);
+}
+
 #[test]
 fn a_mode_with_more_free_controls_than_equations_is_located() {
     let text = TANK.replace("      solve: { fill_error: 0.0 }\n", "");

@@ -63,8 +63,7 @@ phase:
           E_total: { units: J }
   # every variable scaled to order one (`ref`): with the speed at 30 m/s and the angles at 0.1 rad,
   # a 6 h chain took 9,164 iterations and 14,245 factorizations against 10,496 and 17,944
-  # unscaled (either one alone gained nothing); with the speed at 10 m/s, the whole day took 6 %
-  # fewer iterations and 13 % fewer factorizations, to an end 0.2 % apart
+  # unscaled (either one alone gained nothing; the README's "Scaling the speed and the angles")
   states:
     x: { rate: xdot, initial: 3000.0, guess: "3000*cos(0.011693*(t - 26160))", units: m, ref: 1000.0 }
     y: { rate: ydot, initial: 0.0, guess: "3000*sin(0.011693*(t - 26160))", units: m, ref: 1000.0 }

@@ -77,7 +77,7 @@ impl<'a> Marcher<'a> {
             .iter_mut()
             .find(|(k, _)| *k == control)
         {
-            if h.1 != value {
+            if h.1.to_bits() != value.to_bits() {
                 h.1 = value;
                 self.settled = None;
             }
@@ -141,15 +141,12 @@ impl<'a> Marcher<'a> {
         };
         let mut f = residual(&plan.model.core);
         let mut scale: Option<Vec<f64>> = None;
-        let converged = |f: &DVector<f64>, rs: &[f64], tolerance: f64| {
-            f.iter().zip(rs).all(|(v, s)| v.abs() <= tolerance * s)
-        };
+        let tolerance = self.settings.tolerance;
+        let converged =
+            |f: &DVector<f64>, rs: &[f64]| f.iter().zip(rs).all(|(v, s)| v.abs() <= tolerance * s);
         for _ in 0..self.settings.max_iterations {
             // after a step, the residuals are tested before another Jacobian is paid for
-            if scale
-                .as_deref()
-                .is_some_and(|rs| converged(&f, rs, self.settings.tolerance))
-            {
+            if scale.as_deref().is_some_and(|rs| converged(&f, rs)) {
                 return Ok(());
             }
             self.jacobians += 1;
@@ -171,7 +168,7 @@ impl<'a> Marcher<'a> {
             let merit = |f: &DVector<f64>| -> f64 {
                 f.iter().zip(rs.iter()).map(|(v, s)| (v / s).powi(2)).sum()
             };
-            if converged(&f, rs, self.settings.tolerance) {
+            if converged(&f, rs) {
                 return Ok(());
             }
             self.newton_iterations += 1;
@@ -272,10 +269,20 @@ impl<'a> Marcher<'a> {
         if self.settled.as_ref().is_some_and(here) {
             return Ok(self.rates());
         }
-        self.settled = None;
         self.set_point(t, s);
-        self.solve()?;
-        self.settled = Some((t, s.to_vec()));
+        if let Err(e) = self.solve() {
+            self.settled = None;
+            return Err(e);
+        }
+        // the kept point's buffer is reused: this runs at every stage
+        match &mut self.settled {
+            Some((at, states)) => {
+                *at = t;
+                states.clear();
+                states.extend_from_slice(s);
+            }
+            None => self.settled = Some((t, s.to_vec())),
+        }
         Ok(self.rates())
     }
 
