@@ -142,6 +142,10 @@ impl SunTable {
         }
         let table = Arc::new(Self::tabulate(options)?);
         if let Ok(mut kept) = tables.lock() {
+            // another thread may have tabulated the same options meanwhile: keep one table
+            if let Some((_, t)) = kept.iter().find(|(o, _)| o == options) {
+                return Ok(t.clone());
+            }
             if kept.len() >= KEPT_TABLES {
                 kept.remove(0);
             }
@@ -327,6 +331,33 @@ mod tests {
             assert!(!Arc::ptr_eq(&a.table, &c.table));
             assert_eq!(*c.table, SunTable::tabulate(&other).unwrap());
             assert_ne!(c.table.zenith, a.table.zenith);
+        }
+    }
+
+    /// Threads that ask for the same new table at once all get one table: the cache checks
+    /// again after tabulating, so a tabulation that lost the race is dropped (CI once caught
+    /// two parallel tests holding two copies).
+    #[test]
+    fn threads_that_race_for_one_table_share_it() {
+        let options = PositionOptions {
+            height: 17_345.0,
+            ..PositionOptions::default()
+        };
+        let start = std::sync::Barrier::new(4);
+        let tables: Vec<Arc<SunTable>> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..4)
+                .map(|_| {
+                    s.spawn(|| {
+                        start.wait();
+                        SunTable::for_site(&options).unwrap()
+                    })
+                })
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        });
+        let kept = SunTable::for_site(&options).unwrap();
+        for t in &tables {
+            assert!(Arc::ptr_eq(t, &kept));
         }
     }
 
