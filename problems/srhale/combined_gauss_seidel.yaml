@@ -32,6 +32,8 @@ quantities:
   CT_table: null
   CP_table: null
   Rtip: null
+  chord: null                  # the blade's, at the Table 4 stations (the next design's start)
+  twist: null
   Kv: null
   I0: null
   # the motor's ratings the design sized it for (its peak over the kept bins)
@@ -90,6 +92,16 @@ subproblems:
       inputs.day_V: design_V
       inputs.day_thrust: design_thrust
       design_variables.omega.initial: 90.0
+      # each sweep's design starts from the last sweep's (null in the first: Table 4's blade),
+      # as a block Gauss-Seidel sub-solve starts from its last values: from Table 4 every
+      # time, the multistart-free sqp lands on another local optimum from sweep to sweep
+      design_variables.chord.initial: chord
+      design_variables.twist.initial: twist
+      design_variables.Rtip.initial: Rtip
+      design_variables.Kv.initial: Kv
+      design_variables.I0.initial: I0
+      design_variables.I_rated.initial: I_rated
+      design_variables.P_rated.initial: P_rated
       optimizer.max_iterations: propulsion_iterations
     results:
       CT_table: outputs.CT_table
