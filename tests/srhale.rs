@@ -385,7 +385,8 @@ mod combined {
     }
 
     /// The combined scheme, shortened to two sweeps of a 25-minute day: every scenario runs,
-    /// and the quantities flow between them. The first propulsion design (for the steady orbit)
+    /// and the quantities flow between them (the propulsion designs run to convergence, so
+    /// that the second one's warm start shows in its iteration count). The first propulsion design (for the steady orbit)
     /// is lighter than the starting estimate, so the second sweep's battery is resized for it;
     /// the path and the baseline fly the designed propeller at the resized mass.
     #[test]
@@ -394,7 +395,7 @@ mod combined {
             "srhale/combined_gauss_seidel.yaml",
             &[
                 "quantities.day_s=1500",
-                "quantities.propulsion_iterations=150",
+                "quantities.propulsion_iterations=1000",
                 "driver.max_iterations=2",
             ],
         );
@@ -420,6 +421,12 @@ mod combined {
         assert!((total - (213.0 + q(1, "battery_mass") + q(1, "propulsion_mass"))).abs() < 1e-9);
         // the path flew the designed propeller: its time series came back for the next design
         assert!(q(0, "design_nodes") > 100.0);
+        // the second design starts from the first one's blade and motor, not from Table 4's
+        // (measured: 703 iterations for the orbit's design, then 200 from it, against 379 from
+        // Table 4 again)
+        let design_iterations = |k: usize| sweeps[k]["subproblems"][1]["iterations"].as_f64();
+        let (first, second) = (design_iterations(0).unwrap(), design_iterations(1).unwrap());
+        assert!(second < 0.4 * first, "{first} then {second} iterations");
         let m = &r.metrics;
         let path = m["end_of_day_energy_kwh"].as_f64().unwrap();
         let base = m["baseline_end_of_day_energy_kwh"].as_f64().unwrap();
