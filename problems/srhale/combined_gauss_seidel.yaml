@@ -93,8 +93,9 @@ subproblems:
       inputs.day_thrust: design_thrust
       design_variables.omega.initial: 90.0
       # each sweep's design starts from the last sweep's (null in the first: Table 4's blade),
-      # as a block Gauss-Seidel sub-solve starts from its last values: from Table 4 every
-      # time, the multistart-free sqp lands on another local optimum from sweep to sweep
+      # as a block Gauss-Seidel sub-solve starts from its last values; from Table 4 every
+      # time, a late sweep's design could land on another local optimum (a 1.26 m blade among
+      # 1.36-1.39 m ones) and keep the loop from settling in 7 sweeps (README)
       design_variables.chord.initial: chord
       design_variables.twist.initial: twist
       design_variables.Rtip.initial: Rtip
