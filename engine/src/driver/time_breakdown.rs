@@ -25,6 +25,8 @@ pub struct TimeBreakdown {
     pub factorizations: usize,
     /// Their wall time, s.
     pub factor_time_s: f64,
+    /// Unperturbed trials taken as wrong without a factorization (`skip_unperturbed_trials`).
+    pub skipped_trials: usize,
     /// Solves with the factors.
     pub linear_solves: usize,
     /// Their wall time, s.
@@ -51,6 +53,7 @@ impl TimeBreakdown {
         self.analysis_time_s += secs("analysis_time_s");
         self.factorizations += count("factorizations");
         self.factor_time_s += secs("factor_time_s");
+        self.skipped_trials += count("skipped_trials");
         self.linear_solves += count("solves");
         self.linear_solve_time_s += secs("solve_time_s");
         self.other_time_s = self.wall_time_s

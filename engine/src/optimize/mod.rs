@@ -137,6 +137,8 @@ pub struct LinearSolverCounts {
     /// Factorizations whose inertia was not the one asked for, so the optimizer perturbed the
     /// matrix and factored again.
     pub wrong_inertia: usize,
+    /// Unperturbed trials taken as wrong without factoring them (`skip_unperturbed_trials`).
+    pub skipped_trials: usize,
     /// Order of the last system factored.
     pub dimension: usize,
     /// Nonzeros of its factor L.

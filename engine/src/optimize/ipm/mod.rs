@@ -257,6 +257,7 @@ impl Optimizer for Ipm {
             solves: s.solves,
             solve_time_s: s.solve_secs,
             wrong_inertia: s.wrong_inertia,
+            skipped_trials: s.skipped_trials,
             dimension: s.dim,
             factor_nonzeros: s.l_nnz,
         })
@@ -294,8 +295,12 @@ impl Ipm {
         let mut app = IpoptApplication::new();
         if solver == LinearSolver::Faer {
             let sink = Rc::clone(&self.kkt);
+            let options = faer_kkt::FaerLdltOptions {
+                skip_unperturbed_trials: self.settings.skip_unperturbed_trials,
+                ..Default::default()
+            };
             app.set_linear_backend_factory(Box::new(move |_choice| {
-                Box::new(faer_kkt::FaerLdlt::new(Default::default()).reporting_to(Rc::clone(&sink)))
+                Box::new(faer_kkt::FaerLdlt::new(options.clone()).reporting_to(Rc::clone(&sink)))
             }));
         }
         let setup = app

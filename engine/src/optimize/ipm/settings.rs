@@ -48,6 +48,11 @@ pub struct IpmSettings {
     pub mu_strategy: String,
     /// Start from the problem's multipliers when it keeps them (IPOPT's `warm_start_init_point`).
     pub warm_start: bool,
+    /// `linear_solver: faer` only: after a KKT system whose unperturbed factorization had the
+    /// wrong inertia, the unperturbed trials of up to this many next systems are taken as wrong
+    /// without factoring them (pounce then starts from its last Hessian perturbation, shrunk),
+    /// and the next one is factored as a probe. 0 factors every trial, as IPOPT does.
+    pub skip_unperturbed_trials: usize,
     /// The solver's own console output level (0 = silent; 5 = IPOPT's usual table).
     pub print_level: i32,
     /// Whether the caller should print the engine's iteration table.
@@ -66,6 +71,7 @@ impl Default for IpmSettings {
             linear_solver: LinearSolver::Faer,
             mu_strategy: "monotone".into(),
             warm_start: false,
+            skip_unperturbed_trials: 0,
             print_level: 0,
             print: true,
             options: IndexMap::new(),

@@ -138,6 +138,12 @@ pub struct FaerLdltOptions {
     /// ratio to its norm would convict healthy systems (1e-27 was measured on the SRHALE
     /// horizon, which converges).
     pub singular_pivot: f64,
+    /// After a new system whose first factorization (pounce's trial without a Hessian
+    /// perturbation) had the wrong inertia, report the first trial of up to this many next
+    /// systems as wrong at once, without factoring it; the one after them is factored again,
+    /// as a probe. 0 keeps IPOPT's behaviour (every unperturbed trial factored). See
+    /// [`UnperturbedTrials`].
+    pub skip_unperturbed_trials: usize,
     /// Print one line per factorization to stderr.
     pub verbose: bool,
 }
@@ -156,6 +162,7 @@ impl Default for FaerLdltOptions {
             sign_regularization: false,
             pivoting: true,
             singular_pivot: 1e-20,
+            skip_unperturbed_trials: 0,
             verbose: false,
         }
     }
@@ -177,6 +184,8 @@ pub struct FaerLdltStats {
     pub flipped_pivots: usize,
     pub wrong_inertia: usize,
     pub singular: usize,
+    /// unperturbed trials reported wrong without factoring ([`UnperturbedTrials`])
+    pub skipped_trials: usize,
     pub fatal: usize,
     pub max_berr_accepted: f64,
     pub supernodal: bool,
@@ -201,6 +210,7 @@ impl FaerLdltStats {
         self.flipped_pivots += o.flipped_pivots;
         self.wrong_inertia += o.wrong_inertia;
         self.singular += o.singular;
+        self.skipped_trials += o.skipped_trials;
         self.fatal += o.fatal;
         self.max_berr_accepted = self.max_berr_accepted.max(o.max_berr_accepted);
         if o.dim > 0 {
@@ -258,8 +268,31 @@ pub struct FaerLdlt {
     local: FaerLdltStats,
     /// Where the counters go when the backend is dropped (the optimizer's timing breakdown).
     sink: Option<Rc<RefCell<FaerLdltStats>>>,
+    trials: UnperturbedTrials,
 }
 
+/// Which factorization requests are the first trial of a new KKT system, whether the last one
+/// factored had the wrong inertia, and how many have been skipped since.
+///
+/// pounce (as IPOPT) factors every new system first without a Hessian perturbation (δw = 0)
+/// once it has judged the Hessian non-degenerate, and climbs a δw ladder from there when the
+/// inertia is wrong. On the SRHALE horizons the Hessian is indefinite for stretches of
+/// iterations: on a 2 h chain 39 % of the unperturbed trials had the wrong inertia, and 72 %
+/// of those followed one that had, so most of them are predictable, and each costs a whole
+/// factorization. Reporting such a trial wrong without factoring it sends pounce straight to
+/// its ladder, which starts from its last δw shrunk by a third: IPOPT's own start when it has
+/// judged the Hessian degenerate. A request is the first trial of a new system when the
+/// matrix's off-diagonal entries (the Hessian's and the Jacobian's) differ from the last
+/// factored one's; a retry of the same system changes only the diagonal.
+#[derive(Debug, Clone, Default)]
+struct UnperturbedTrials {
+    /// the last factored matrix's values, for telling a new system from a retry
+    last_values: Vec<f64>,
+    /// the last factored first trial had the wrong inertia
+    last_wrong: bool,
+    /// first trials skipped since the last one factored
+    skipped: usize,
+}
 impl std::fmt::Debug for FaerLdlt {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("FaerLdlt")
@@ -305,6 +338,7 @@ impl FaerLdlt {
             work_best: Vec::new(),
             local: FaerLdltStats::default(),
             sink: None,
+            trials: UnperturbedTrials::default(),
         }
     }
 
@@ -327,6 +361,24 @@ impl FaerLdlt {
     }
 
     /// Factor the current `values`. Returns the status to report.
+    /// Whether the values now in the matrix are a new system rather than a retry of the last
+    /// one (some off-diagonal entry changed); remembers them for the next call. Always false
+    /// when skipping is off, so that nothing is copied.
+    fn is_new_system(&mut self) -> bool {
+        if self.opts.skip_unperturbed_trials == 0 {
+            return false;
+        }
+        let last = &self.trials.last_values;
+        // an entry is the diagonal of its row's column when that column's diagonal sits there
+        let new = last.len() != self.values.len()
+            || self.values.iter().zip(last).enumerate().any(|(p, (v, w))| {
+                v.to_bits() != w.to_bits() && self.diag_pos[self.row_idx[p]] != p
+            });
+        self.trials.last_values.clear();
+        self.trials.last_values.extend_from_slice(&self.values);
+        new
+    }
+
     fn factor(&mut self, check_neg_evals: bool, number_of_neg_evals: Index) -> ESymSolverStatus {
         self.have_factor = false;
         let n = self.dim;
@@ -980,7 +1032,22 @@ impl SparseSymLinearSolverInterface for FaerLdlt {
             return ESymSolverStatus::FatalError;
         }
         if new_matrix {
+            let first_trial = check_neg_evals && self.is_new_system();
+            if first_trial
+                && self.trials.last_wrong
+                && self.trials.skipped < self.opts.skip_unperturbed_trials
+            {
+                self.trials.skipped += 1;
+                self.have_factor = false;
+                self.neg_evals = number_of_neg_evals.max(0) as usize + 1;
+                self.bump(|s| s.skipped_trials += 1);
+                return ESymSolverStatus::WrongInertia;
+            }
             let st = self.factor(check_neg_evals, number_of_neg_evals);
+            if first_trial {
+                self.trials.skipped = 0;
+                self.trials.last_wrong = st == ESymSolverStatus::WrongInertia;
+            }
             if st != ESymSolverStatus::Success {
                 return st;
             }

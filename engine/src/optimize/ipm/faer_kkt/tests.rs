@@ -321,3 +321,77 @@ fn bad_structure_is_fatal_not_panic() {
         ESymSolverStatus::FatalError
     );
 }
+
+/// `skip_unperturbed_trials`: after a new system's first factorization had the wrong inertia,
+/// the next new system's first trial is reported wrong without factoring; a retry of the same
+/// system (only the diagonal changed) is factored; after the allowed skips a probe is factored
+/// again. The system is x ∈ R², one constraint x₀ = 0: `[[H, Jᵀ], [J, 0]]` with H = −I has
+/// two negative eigenvalues where one (the constraint's) is asked for, and H = +I the right
+/// inertia.
+#[test]
+fn unperturbed_trials_after_a_wrong_inertia_are_skipped_then_probed() {
+    let mut a = Mat::<f64>::zeros(3, 3);
+    for (i, j, v) in [(0, 0, -1.0), (1, 1, -1.0), (0, 2, 1.0), (2, 0, 1.0)] {
+        a[(i, j)] = v;
+    }
+    let (ia, ja, v) = to_csr_upper(&a);
+    // the upper triangle row by row: (0,0), (0,2), (1,1), (2,2)
+    assert_eq!(ja, [0, 2, 1, 2]);
+    let run = |skips: usize| {
+        let mut s = FaerLdlt::new(FaerLdltOptions {
+            skip_unperturbed_trials: skips,
+            ..Default::default()
+        });
+        assert_eq!(
+            s.initialize_structure(3, 4, &ia, &ja),
+            ESymSolverStatus::Success
+        );
+        let mut outcomes = Vec::new();
+        // (Jacobian entry, Hessian diagonal): a new system at −I, then its retry at +I
+        for (jac, h) in [
+            (1.0, -1.0),
+            (1.0, 1.0),
+            (2.0, -1.0),
+            (2.0, 1.0),
+            (3.0, -1.0),
+            (3.0, 1.0),
+        ] {
+            let vals = s.values_array_mut();
+            vals.copy_from_slice(&v);
+            vals[0] = h;
+            vals[1] = jac;
+            vals[2] = h;
+            let mut x = vec![1.0, 0.0, 0.0];
+            let st = s.multi_solve(true, &ia, &ja, 1, &mut x, true, 1);
+            outcomes.push((st, s.local.factorizations, s.local.skipped_trials));
+        }
+        outcomes
+    };
+    use ESymSolverStatus::{Success, WrongInertia};
+    // IPOPT's behaviour: every trial factored
+    assert_eq!(
+        run(0),
+        [
+            (WrongInertia, 1, 0),
+            (Success, 2, 0),
+            (WrongInertia, 3, 0),
+            (Success, 4, 0),
+            (WrongInertia, 5, 0),
+            (Success, 6, 0),
+        ]
+    );
+    // one skip: the second system's trial is not factored, the third's is (a probe)
+    assert_eq!(
+        run(1),
+        [
+            (WrongInertia, 1, 0),
+            (Success, 2, 0),
+            (WrongInertia, 2, 1),
+            (Success, 3, 1),
+            (WrongInertia, 4, 1),
+            (Success, 5, 1),
+        ]
+    );
+    // more skips than systems: only the first trial is factored
+    assert_eq!(run(5)[4], (WrongInertia, 3, 2));
+}
