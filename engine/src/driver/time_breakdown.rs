@@ -104,12 +104,13 @@ mod tests {
         let one = json!({
             "model_time_s": 0.1, "jacobian_time_s": 0.2, "hessian_time_s": 0.3,
             "linear_solver": {"factorizations": 4, "factor_time_s": 0.15, "solves": 6,
-                              "solve_time_s": 0.05}
+                              "solve_time_s": 0.05, "skipped_trials": 3}
         });
         t.add(1.0, &one);
         // a solve by an optimizer without a linear solver adds its wall time only
         t.add(0.5, &json!({"model_time_s": 0.1, "linear_solver": null}));
         assert_eq!((t.solves, t.factorizations, t.linear_solves), (2, 4, 6));
+        assert_eq!(t.skipped_trials, 3);
         assert!((t.model_time_s - 0.2).abs() < 1e-12);
         assert!((t.other_time_s - (1.5 - 0.2 - 0.2 - 0.3 - 0.15 - 0.05)).abs() < 1e-12);
         let line = t.summary();
