@@ -386,9 +386,10 @@ mod combined {
 
     /// The combined scheme, shortened to two sweeps of a 25-minute day: every scenario runs,
     /// and the quantities flow between them (the propulsion designs run to convergence, so
-    /// that the second one's warm start shows in its iteration count). The first propulsion design (for the steady orbit)
-    /// is lighter than the starting estimate, so the second sweep's battery is resized for it;
-    /// the path and the baseline fly the designed propeller at the resized mass.
+    /// that the second one's warm start shows in its iteration count). The first propulsion
+    /// design (for the steady orbit) is lighter than the starting estimate, so the second
+    /// sweep's battery is resized for it; the path and the baseline fly the designed propeller
+    /// at the resized mass.
     #[test]
     fn the_shortened_combined_run_passes_the_design_between_the_scenarios() {
         let r = common::run(

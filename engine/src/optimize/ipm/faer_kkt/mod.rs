@@ -293,6 +293,7 @@ struct UnperturbedTrials {
     /// first trials skipped since the last one factored
     skipped: usize,
 }
+
 impl std::fmt::Debug for FaerLdlt {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("FaerLdlt")
@@ -360,7 +361,6 @@ impl FaerLdlt {
         ESymSolverStatus::FatalError
     }
 
-    /// Factor the current `values`. Returns the status to report.
     /// Whether the values now in the matrix are a new system rather than a retry of the last
     /// one (some off-diagonal entry changed); remembers them for the next call. Always false
     /// when skipping is off, so that nothing is copied.
@@ -379,6 +379,7 @@ impl FaerLdlt {
         new
     }
 
+    /// Factor the current `values`. Returns the status to report.
     fn factor(&mut self, check_neg_evals: bool, number_of_neg_evals: Index) -> ESymSolverStatus {
         self.have_factor = false;
         let n = self.dim;
