@@ -23,6 +23,7 @@ use crate::options::require_positive;
 use schemars::JsonSchema;
 use serde::Deserialize;
 use solstice_engine::prelude::*;
+use std::sync::{Mutex, OnceLock};
 
 fn default_grid() -> Vec<f64> {
     (0..=28).map(|k| 0.2 + 0.05 * k as f64).collect()
@@ -139,8 +140,34 @@ impl PerformanceTable {
         })
     }
 
-    /// The tables `(CT, CP)` of the default (Table 4) blade at 18,288 m and 80 rad/s.
+    /// The tables `(CT, CP)` of the default (Table 4) blade at 18,288 m and 80 rad/s, kept per
+    /// grid: every receding horizon builds its `propeller_curves` anew, and these are only their
+    /// inputs' defaults, a BEM sweep each time for the same numbers.
     fn table_4(grid: &[f64]) -> Result<(Vec<f64>, Vec<f64>), String> {
+        type Kept = Mutex<Vec<(Vec<u64>, (Vec<f64>, Vec<f64>))>>;
+        static KEPT: OnceLock<Kept> = OnceLock::new();
+        let key: Vec<u64> = grid.iter().map(|j| j.to_bits()).collect();
+        let kept = KEPT.get_or_init(|| Mutex::new(Vec::new()));
+        let found = |k: &Kept| {
+            k.lock()
+                .ok()
+                .and_then(|v| v.iter().find(|(g, _)| *g == key).map(|(_, t)| t.clone()))
+        };
+        if let Some(tables) = found(kept) {
+            return Ok(tables);
+        }
+        let tables = Self::sweep_table_4(grid)?;
+        if let Ok(mut v) = kept.lock() {
+            if v.len() >= 16 {
+                v.clear();
+            }
+            v.push((key, tables.clone()));
+        }
+        Ok(tables)
+    }
+
+    /// The BEM sweep behind [`PerformanceTable::table_4`].
+    fn sweep_table_4(grid: &[f64]) -> Result<(Vec<f64>, Vec<f64>), String> {
         let bem = Bem::new(BemOptions::default())?;
         let o = BemOptions::default();
         let twist: Vec<f64> = super::bem::TABLE_4_TWIST_DEG

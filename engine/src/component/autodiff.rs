@@ -21,16 +21,26 @@ pub struct ExplicitKind;
 #[derive(Debug)]
 pub struct ImplicitKind;
 
+/// The first-order passes: the colour count, the columns seeded and the nonzeros read per colour.
+type FirstOrderPasses = (usize, Vec<Vec<usize>>, Vec<Vec<usize>>);
+
 /// A generic component made into an object-safe [`Discipline`] with AD partials.
 #[derive(Debug)]
 pub struct AutoDiff<C, K> {
     component: C,
     io: Io,
     pattern: Pattern,
+    /// Colours of the first-order passes: the pattern's, or fewer over the active columns
+    /// after `restrict_first_order`.
+    colours: usize,
     /// Columns to seed, per colour.
     seeds: Vec<Vec<usize>>,
     /// Nonzero indices to read, per colour.
     reads: Vec<Vec<usize>>,
+    /// Nonzeros in columns held constant (`restrict_first_order`): written as zero, not computed.
+    inactive: Vec<usize>,
+    /// The whole pattern's colour count, seeds and reads while restricted, to go back to.
+    unrestricted: Option<FirstOrderPasses>,
     dual_in: Vec<Dual64>,
     dual_states: Vec<Dual64>,
     dual_out: Vec<Dual64>,
@@ -114,9 +124,12 @@ impl<C, K> AutoDiff<C, K> {
             hyper_out: vec![zero; n_out],
             component,
             io,
+            colours: pattern.colours,
             pattern,
             seeds,
             reads,
+            inactive: Vec::new(),
+            unrestricted: None,
             dual_in: vec![Dual64::from(0.0); n_in],
             dual_states: vec![Dual64::from(0.0); if implicit { n_out } else { 0 }],
             dual_out: vec![Dual64::from(0.0); n_out],
@@ -155,6 +168,53 @@ impl<C, K> AutoDiff<C, K> {
         let sub = Pattern::new(p.nrows, p.ncols, positions);
         self.plan = std::sync::OnceLock::from(HessianPlan::new(&sub, &self.second));
         self.hyper_seeds = seeds_of(&sub);
+    }
+
+    /// Recolours the first-order passes over the pattern's entries in the marked columns only.
+    /// The entries of the other columns are written as zero: the caller holds those columns
+    /// constant, so their partials would be computed and never read.
+    fn restrict_first(&mut self, columns: &[bool]) {
+        let p = &self.pattern;
+        let col = |c: usize| columns.get(c).copied().unwrap_or(true);
+        if p.cols.iter().all(|&c| col(c)) {
+            if let Some((colours, seeds, reads)) = self.unrestricted.take() {
+                (self.colours, self.seeds, self.reads) = (colours, seeds, reads);
+                self.inactive.clear();
+            }
+            return;
+        }
+        let positions: Vec<(usize, usize)> = p
+            .rows
+            .iter()
+            .zip(&p.cols)
+            .filter(|&(_, &c)| col(c))
+            .map(|(&r, &c)| (r, c))
+            .collect();
+        let sub = Pattern::new(p.nrows, p.ncols, positions);
+        let mut reads = vec![Vec::new(); sub.colours];
+        let mut inactive = Vec::new();
+        for (nz, &c) in p.cols.iter().enumerate() {
+            if col(c) {
+                reads[sub.colour[c]].push(nz);
+            } else {
+                inactive.push(nz);
+            }
+        }
+        let seeds = seeds_of(&sub);
+        let whole = (
+            std::mem::replace(&mut self.colours, sub.colours),
+            std::mem::replace(&mut self.seeds, seeds),
+            std::mem::replace(&mut self.reads, reads),
+        );
+        self.unrestricted.get_or_insert(whole);
+        self.inactive = inactive;
+    }
+
+    /// Writes the constant columns' entries as zero.
+    fn zero_inactive(&self, values: &mut [f64]) {
+        for &nz in &self.inactive {
+            values[nz] = 0.0;
+        }
     }
 
     fn check_finite(&self, values: &[f64], what: &str) -> Result<(), ComputeError> {
@@ -230,7 +290,7 @@ impl<C, K> AutoDiff<C, K> {
         for (d, &v) in self.lane_in.iter_mut().zip(inputs) {
             *d = DualSVec64::from_re(v);
         }
-        for j in 0..LANES.min(self.pattern.colours - first) {
+        for j in 0..LANES.min(self.colours - first) {
             for &c in &self.seeds[first + j] {
                 self.lane_in[c].eps = Derivative::derivative_generic(Const::<LANES>, U1, j);
             }
@@ -238,7 +298,7 @@ impl<C, K> AutoDiff<C, K> {
     }
 
     fn harvest_lanes(&self, first: usize, values: &mut [f64]) {
-        for j in 0..LANES.min(self.pattern.colours - first) {
+        for j in 0..LANES.min(self.colours - first) {
             for &nz in &self.reads[first + j] {
                 let eps = &self.lane_out[self.pattern.rows[nz]].eps;
                 values[nz] = (*eps).unwrap_generic(Const::<LANES>, U1)[j];
@@ -373,8 +433,9 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         _outputs: &[f64],
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
-        if self.pattern.colours > LANE_THRESHOLD {
-            for first in (0..self.pattern.colours).step_by(LANES) {
+        self.zero_inactive(values);
+        if self.colours > LANE_THRESHOLD {
+            for first in (0..self.colours).step_by(LANES) {
                 self.seed_lanes(inputs, first);
                 self.component.compute(
                     &Inputs::new(&self.lane_in),
@@ -384,7 +445,7 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
             }
             return check_partials_finite(values);
         }
-        for k in 0..self.pattern.colours {
+        for k in 0..self.colours {
             self.seed(inputs, &[], k);
             self.component.compute(
                 &Inputs::new(&self.dual_in),
@@ -396,7 +457,7 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
     }
 
     fn dual_passes(&self) -> usize {
-        match self.pattern.colours {
+        match self.colours {
             c if c > LANE_THRESHOLD => c.div_ceil(LANES),
             c => c,
         }
@@ -404,6 +465,10 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
 
     fn hessian_pattern(&self) -> Option<&HessianPattern> {
         Some(&self.plan().pattern)
+    }
+
+    fn restrict_first_order(&mut self, columns: &[bool]) {
+        self.restrict_first(columns);
     }
 
     fn restrict_second_order(&mut self, columns: &[bool], rows: &[bool]) {
@@ -546,7 +611,8 @@ impl<C: ImplicitComponent> Discipline for AutoDiff<C, ImplicitKind> {
         outputs: &[f64],
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
-        for k in 0..self.pattern.colours {
+        self.zero_inactive(values);
+        for k in 0..self.colours {
             self.seed(inputs, outputs, k);
             self.component.residual(
                 &Inputs::new(&self.dual_in),
@@ -558,8 +624,21 @@ impl<C: ImplicitComponent> Discipline for AutoDiff<C, ImplicitKind> {
         check_partials_finite(values)
     }
 
+    fn dual_passes(&self) -> usize {
+        self.colours
+    }
+
     fn hessian_pattern(&self) -> Option<&HessianPattern> {
         Some(&self.plan().pattern)
+    }
+
+    /// The states' columns stay: the Newton solve of the residuals reads them.
+    fn restrict_first_order(&mut self, columns: &[bool]) {
+        let n_in = self.io.input_len();
+        let cols: Vec<bool> = (0..self.pattern.ncols)
+            .map(|c| c >= n_in || columns.get(c).copied().unwrap_or(true))
+            .collect();
+        self.restrict_first(&cols);
     }
 
     fn restrict_second_order(&mut self, columns: &[bool], rows: &[bool]) {
@@ -662,6 +741,103 @@ mod tests {
             o[y][0] = a * b * b;
             o[y][1] = a.sin() * c;
             Ok(())
+        }
+    }
+
+    /// y_k = Σ_j t_j v_k^j over `nodes` nodes: a table `t` (every output reads every entry)
+    /// beside a per-node input `v`, the shape of a propeller's CT(J) beside its speed.
+    struct Polynomial {
+        h: Option<(Input, Input, Output)>,
+    }
+
+    impl ExplicitComponent for Polynomial {
+        fn setup(&mut self, io: &mut Io) {
+            let n = io.nodes();
+            let t = io.add_input("t", VarSpec::vector(12, 0.5));
+            let v = io.add_input("v", VarSpec::vector(n, 1.0));
+            let y = io.add_output("y", VarSpec::vector(n, 0.0));
+            io.declare_partials(y, t, Sparsity::Dense);
+            io.declare_partials(y, v, Sparsity::Diagonal);
+            self.h = Some((t, v, y));
+        }
+        fn compute<S: Scalar>(
+            &self,
+            i: &Inputs<S>,
+            o: &mut Outputs<S>,
+        ) -> Result<(), ComputeError> {
+            let (t, v, y) = self.h.unwrap();
+            for k in 0..i[v].len() {
+                let mut sum = S::from(0.0);
+                let mut power = S::from(1.0);
+                for &tj in &i[t] {
+                    sum += tj * power;
+                    power *= i[v][k];
+                }
+                o[y][k] = sum;
+            }
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn constant_columns_cost_no_passes_and_read_zero() {
+        let nodes = 5;
+        let mut d = AutoDiff::explicit_on(Polynomial { h: None }, nodes).unwrap();
+        let inputs: Vec<f64> = (0..12)
+            .map(|j| 0.1 * j as f64 - 0.4)
+            .chain((0..nodes).map(|k| 0.3 + 0.2 * k as f64))
+            .collect();
+        let nnz = d.pattern().nnz();
+        let mut full = vec![0.0; nnz];
+        d.linearize(&inputs, &[], &mut full).unwrap();
+        // twelve table columns and one colour for the diagonal: two eight-lane passes
+        assert_eq!(d.dual_passes(), 2);
+        // the table held constant: only v's column is seeded, in one scalar pass
+        let columns: Vec<bool> = (0..12 + nodes).map(|c| c >= 12).collect();
+        d.restrict_first_order(&columns);
+        assert_eq!(d.dual_passes(), 1);
+        let mut restricted = vec![f64::NAN; nnz];
+        d.linearize(&inputs, &[], &mut restricted).unwrap();
+        let p = d.pattern().clone();
+        for nz in 0..nnz {
+            if columns[p.cols[nz]] {
+                assert_eq!(restricted[nz], full[nz], "entry {nz}");
+            } else {
+                assert_eq!(restricted[nz], 0.0, "entry {nz}");
+            }
+        }
+        // dy_k/dv_k = Σ_j j t_j v_k^(j-1), by hand at node 0
+        let v0 = inputs[12];
+        let want: f64 = (1..12)
+            .map(|j| j as f64 * inputs[j] * v0.powi(j as i32 - 1))
+            .sum();
+        let at = (0..nnz)
+            .find(|&nz| p.cols[nz] == 12 && p.rows[nz] == 0)
+            .unwrap();
+        assert!((restricted[at] - want).abs() < 1e-12);
+        // every column active again: the whole pattern, as before the restriction
+        d.restrict_first_order(&vec![true; 12 + nodes]);
+        assert_eq!(d.dual_passes(), 2);
+        let mut again = vec![0.0; nnz];
+        d.linearize(&inputs, &[], &mut again).unwrap();
+        assert_eq!(again, full);
+    }
+
+    #[test]
+    fn an_implicit_component_restricted_to_some_inputs_still_solves() {
+        let mut d = AutoDiff::implicit(Quadratic { h: None }).unwrap();
+        // a and c held constant, b moves; the state's column is kept even when not marked
+        d.restrict_first_order(&[false, true, false, false]);
+        assert_eq!(d.dual_passes(), 2);
+        let inputs = [2.0, -8.0, 6.0];
+        let mut x = [5.0];
+        d.solve(&inputs, &mut x).unwrap();
+        assert!((x[0] - 3.0).abs() < 1e-12);
+        let mut jac = vec![f64::NAN; d.pattern().nnz()];
+        d.linearize(&inputs, &x, &mut jac).unwrap();
+        // dR/da and dR/dc not computed; dR/db = x, dR/dx = 2ax + b
+        for (got, want) in jac.iter().zip([0.0, 3.0, 0.0, 4.0]) {
+            assert!((got - want).abs() < 1e-10, "{got} vs {want}");
         }
     }
 

@@ -7,6 +7,8 @@
 //! component costs a fixed number of passes independent of the node count.
 
 use serde::{Deserialize, Serialize};
+use std::hash::BuildHasher;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// The structure of one `∂ of / ∂ wrt` block.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -86,7 +88,7 @@ impl Pattern {
         positions.dedup();
         let rows = positions.iter().map(|p| p.0).collect::<Vec<_>>();
         let cols = positions.iter().map(|p| p.1).collect::<Vec<_>>();
-        let (colour, colours) = colour_columns(nrows, ncols, &rows, &cols);
+        let (colour, colours) = kept_colouring(nrows, ncols, &rows, &cols);
         Self {
             nrows,
             ncols,
@@ -101,6 +103,57 @@ impl Pattern {
     pub fn nnz(&self) -> usize {
         self.rows.len()
     }
+}
+
+/// One colouring kept by [`kept_colouring`]: the pattern it is of, and its colours.
+struct KeptColouring {
+    hash: u64,
+    shape: (usize, usize),
+    rows: Vec<usize>,
+    cols: Vec<usize>,
+    colouring: Arc<(Vec<usize>, usize)>,
+}
+
+/// Patterns kept at most; the store starts over when full.
+const KEPT_COLOURINGS: usize = 256;
+
+/// [`colour_columns`] of a pattern seen before, from a process-wide store. A receding horizon
+/// builds the same components on the same node count for every horizon, and the greedy
+/// colouring (a third of building one) is then the same every time.
+fn kept_colouring(
+    nrows: usize,
+    ncols: usize,
+    rows: &[usize],
+    cols: &[usize],
+) -> (Vec<usize>, usize) {
+    static KEPT: OnceLock<Mutex<Vec<KeptColouring>>> = OnceLock::new();
+    let hash =
+        foldhash::fast::FixedState::with_seed(0x50_4c_53).hash_one((nrows, ncols, rows, cols));
+    let kept = KEPT.get_or_init(|| Mutex::new(Vec::new()));
+    let same = |k: &KeptColouring| {
+        k.hash == hash && k.shape == (nrows, ncols) && k.rows == rows && k.cols == cols
+    };
+    if let Some(c) = kept
+        .lock()
+        .ok()
+        .and_then(|v| v.iter().find(|k| same(k)).map(|k| k.colouring.clone()))
+    {
+        return (c.0.clone(), c.1);
+    }
+    let colouring = colour_columns(nrows, ncols, rows, cols);
+    if let Ok(mut v) = kept.lock() {
+        if v.len() >= KEPT_COLOURINGS {
+            v.clear();
+        }
+        v.push(KeptColouring {
+            hash,
+            shape: (nrows, ncols),
+            rows: rows.to_vec(),
+            cols: cols.to_vec(),
+            colouring: Arc::new(colouring.clone()),
+        });
+    }
+    colouring
 }
 
 /// Greedy distance-1 colouring of columns; returns each column's colour and the colour count.
@@ -161,6 +214,34 @@ mod tests {
     fn dense_needs_one_colour_per_column() {
         let p = Pattern::new(3, 4, Sparsity::Dense.positions(3, 4).unwrap());
         assert_eq!(p.colours, 4);
+    }
+
+    #[test]
+    fn a_kept_colouring_is_the_patterns_own() {
+        // an arrow pattern (a dense last row and a diagonal) on a size no other test uses
+        let arrow = |n: usize, extra: bool| {
+            let mut pos: Vec<(usize, usize)> = (0..n).map(|i| (i, i)).collect();
+            pos.extend((0..n).map(|j| (n, j)));
+            if extra {
+                pos.push((0, n - 1));
+            }
+            pos
+        };
+        let n = 37;
+        let first = Pattern::new(n + 1, n, arrow(n, false));
+        let again = Pattern::new(n + 1, n, arrow(n, false));
+        assert_eq!(first.colour, again.colour);
+        assert_eq!(first.colours, n);
+        let (fresh, count) = colour_columns(n + 1, n, &first.rows, &first.cols);
+        assert_eq!((first.colour.clone(), first.colours), (fresh, count));
+        // one entry more is another pattern: its colouring is computed, not the kept one
+        let other = Pattern::new(n + 1, n, arrow(n, true));
+        let (fresh, count) = colour_columns(n + 1, n, &other.rows, &other.cols);
+        assert_eq!((other.colour.clone(), other.colours), (fresh, count));
+        // the same positions in a wider matrix are another pattern too: a colour per column
+        let wider = Pattern::new(n + 1, n + 3, arrow(n, false));
+        assert_eq!(wider.colour.len(), n + 3);
+        assert_eq!(wider.colours, n);
     }
 
     #[test]

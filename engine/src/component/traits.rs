@@ -138,6 +138,11 @@ pub trait Discipline: Send {
     /// the whole pattern each time; call it before reading the pattern. A discipline without the
     /// notion ignores it.
     fn restrict_second_order(&mut self, _columns: &[bool], _rows: &[bool]) {}
+    /// Limits the first derivatives to the columns marked in `columns`: the caller holds the
+    /// other columns constant (OpenMDAO's relevance), so their partials are written as zero
+    /// and cost no dual passes. The pattern is unchanged, so the values keep their layout. A
+    /// discipline without the notion ignores it and computes them all.
+    fn restrict_first_order(&mut self, _columns: &[bool]) {}
     /// Hyper-dual passes one weighted Hessian takes.
     fn second_order_passes(&self) -> usize {
         0

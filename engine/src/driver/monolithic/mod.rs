@@ -126,6 +126,14 @@ pub struct MonolithicProblem<'a> {
 }
 
 impl<'a> MonolithicProblem<'a> {
+    /// Gives the model back with every column's first derivatives: it is the caller's, shared
+    /// with whatever runs on it next (another sub-problem's driver, the coupling solvers).
+    pub fn release_model(self) {
+        for slot in self.model.core.slots.iter_mut() {
+            slot.discipline.restrict_first_order(&[]);
+        }
+    }
+
     /// Poses the all-at-once NLP; the output variables start from the model's current values.
     pub fn new(
         model: &'a mut Model,
@@ -265,9 +273,9 @@ impl<'a> MonolithicProblem<'a> {
             plans.push((c, cols, rows));
         }
         for (c, cols, rows) in &plans {
-            model.core.slots[*c]
-                .discipline
-                .restrict_second_order(cols, rows);
+            let discipline = &mut model.core.slots[*c].discipline;
+            discipline.restrict_first_order(cols);
+            discipline.restrict_second_order(cols, rows);
         }
         let core = &model.core;
         let hess = HessianPullback::new(core, &chain);
@@ -727,7 +735,7 @@ pub fn run(
         .bound_multipliers
         .as_ref()
         .map(|z| nlp.named_duals(&result.multipliers, z));
-    drop(nlp);
+    nlp.release_model();
     let mut report = super::mdf::base_report(
         problem,
         name,
