@@ -62,3 +62,60 @@ fn forward_and_adjoint_agree_to_round_off() {
         assert!((a - b).abs() < 1e-12 * a.abs().max(1.0), "{a} vs {b}");
     }
 }
+
+/// x feeds y (read by the objective) and g (read by nothing unless asked); the constant c feeds
+/// d, which y reads too. Only y and f are relevant to f's totals.
+const BRANCHES: &str = r#"
+name: relevance
+components:
+  - { name: dc, type: expr, options: { exprs: ["d = sin(c)"] }, promotes: ["*"] }
+  - { name: yc, type: expr, options: { exprs: ["y = x^2 + d"] }, promotes: ["*"] }
+  - { name: gc, type: expr, options: { exprs: ["g = exp(x)"] }, promotes: ["*"] }
+  - { name: fc, type: expr, options: { exprs: ["f = 2*y"] }, promotes: ["*"] }
+inputs: { x: 1.0, c: 0.5 }
+design_variables: { x: { lower: -10.0, upper: 10.0 } }
+objective: f
+driver: { type: mdf }
+"#;
+
+#[test]
+fn only_relevant_components_are_linearized_again_and_the_totals_stay_exact() {
+    use solstice_engine::totals::Totals;
+    let mut p = common::from_text(BRANCHES).unwrap();
+    let core = &p.model.core;
+    let (x, f, g) = (
+        core.resolve("x").unwrap(),
+        core.resolve("f").unwrap(),
+        core.resolve("g").unwrap(),
+    );
+    let xg = core.global_range(&x).start;
+    let mut only_f = Totals::new(core, std::slice::from_ref(&x), std::slice::from_ref(&f)).unwrap();
+    assert_eq!(only_f.relevant_components(), 2, "yc and fc");
+    let mut both = Totals::new(core, std::slice::from_ref(&x), &[f, g]).unwrap();
+    assert_eq!(both.relevant_components(), 3, "yc, fc and gc");
+    // the skipped components keep the partials of the first point; the totals must not notice
+    for xv in [1.0, 0.3, -2.2, 4.0] {
+        p.model.core.values[xg] = xv;
+        p.model.run().unwrap();
+        for mode in [TotalsMode::Forward, TotalsMode::Adjoint] {
+            // df/dx = 4x, dg/dx = eˣ
+            let j = only_f.compute(&mut p.model.core, mode).unwrap();
+            assert!(
+                (j[0] - 4.0 * xv).abs() < 1e-12,
+                "{mode:?} at {xv}: {}",
+                j[0]
+            );
+            let j = both.compute(&mut p.model.core, mode).unwrap();
+            assert!(
+                (j[0] - 4.0 * xv).abs() < 1e-12,
+                "{mode:?} at {xv}: {}",
+                j[0]
+            );
+            assert!(
+                (j[1] - xv.exp()).abs() < 1e-12 * xv.exp(),
+                "{mode:?} at {xv}: {}",
+                j[1]
+            );
+        }
+    }
+}

@@ -6,7 +6,18 @@
 //! design-variable element; adjoint mode solves `(∂R/∂u)ᵀ ψ = ∂F/∂uᵀ` once per function element.
 //! [`TotalsMode::Auto`] picks whichever needs fewer solves. The Jacobian `∂R/∂u` is sparse and
 //! factored once per linearization; the same factors serve both modes.
+//!
+//! Only the *relevant* explicit components are linearized again (OpenMDAO's relevance graph):
+//! those with an output both downstream of a design variable and upstream of a function. The
+//! others' partials cannot change the totals. An output not downstream of `x` has `du = 0`
+//! whatever its partials (its rows of `∂R/∂u` are unit-diagonal and read only outputs that are
+//! not downstream either), and one not upstream of a function has `ψ = 0` in adjoint mode and
+//! feeds no function row in forward mode. They keep the partials of their last linearization
+//! (every component is linearized on the first call), so `∂R/∂u` stays the matrix of some
+//! point and its factorization stays defined. Implicit components are always linearized: their
+//! diagonal blocks are their own partials.
 
+use crate::component::Kind;
 use crate::error::EvalError;
 use crate::linalg::SparseLu;
 use crate::model::{Assembly, ModelCore, VarRef};
@@ -33,6 +44,10 @@ pub struct Totals {
     x_entries: Vec<Vec<usize>>,
     a_values: Vec<f64>,
     b_values: Vec<f64>,
+    /// Per component: whether its partials can reach a total (see the module doc).
+    relevant: Vec<bool>,
+    /// Whether every component has been linearized once.
+    primed: bool,
     /// Linear solves done so far.
     pub solves: usize,
 }
@@ -84,6 +99,7 @@ impl Totals {
         for (k, &c) in assembly.cols_x.iter().enumerate() {
             x_entries[c].push(k);
         }
+        let relevant = relevance(core, &assembly, &funcs, first_output);
         Ok(Self {
             assembly,
             lu,
@@ -91,8 +107,15 @@ impl Totals {
             x_entries,
             a_values: Vec::new(),
             b_values: Vec::new(),
+            relevant,
+            primed: false,
             solves: 0,
         })
+    }
+
+    /// Components whose partials are linearized on every call after the first.
+    pub fn relevant_components(&self) -> usize {
+        self.relevant.iter().filter(|&&r| r).count()
     }
 
     /// Number of design-variable elements.
@@ -132,8 +155,12 @@ impl Totals {
         mode: TotalsMode,
     ) -> Result<Vec<f64>, EvalError> {
         for c in 0..core.slots.len() {
-            core.linearize_component(c)?;
+            let implicit = core.slots[c].discipline.kind() == Kind::Implicit;
+            if !self.primed || implicit || self.relevant.get(c).copied().unwrap_or(true) {
+                core.linearize_component(c)?;
+            }
         }
+        self.primed = true;
         self.assembly.values_u(core, &mut self.a_values);
         self.assembly.values_x(core, &mut self.b_values);
         let fail = |e: String| EvalError::new("", format!("total derivatives: {e}"));
@@ -183,4 +210,54 @@ impl Totals {
         }
         Ok(jac)
     }
+}
+
+/// Per component, whether an output of it is both downstream of a design variable (through the
+/// structure of `∂R/∂x` and `∂R/∂u`) and upstream of a function unknown.
+fn relevance(
+    core: &ModelCore,
+    assembly: &Assembly,
+    functions: &[FunctionKind],
+    first_output: usize,
+) -> Vec<bool> {
+    let n = assembly.n;
+    // u_j → u_i for every entry (i, j) of ∂R/∂u off the diagonal
+    let mut consumers = vec![Vec::new(); n];
+    let mut sources = vec![Vec::new(); n];
+    for (&i, &j) in assembly.rows_u.iter().zip(&assembly.cols_u) {
+        if i != j {
+            consumers[j].push(i);
+            sources[i].push(j);
+        }
+    }
+    let reach = |seeds: Vec<usize>, next: &[Vec<usize>]| {
+        let mut seen = vec![false; n];
+        let mut stack = seeds;
+        while let Some(u) = stack.pop() {
+            if u < n && !seen[u] {
+                seen[u] = true;
+                stack.extend(next[u].iter().copied().filter(|&v| !seen[v]));
+            }
+        }
+        seen
+    };
+    let downstream = reach(assembly.rows_x.clone(), &consumers);
+    let upstream = reach(
+        functions
+            .iter()
+            .filter_map(|f| match *f {
+                FunctionKind::Unknown(u) => Some(u),
+                _ => None,
+            })
+            .collect(),
+        &sources,
+    );
+    core.slots
+        .iter()
+        .map(|s| {
+            (s.output_offset..s.output_offset + s.output_len)
+                .filter_map(|g| g.checked_sub(first_output))
+                .any(|u| u < n && downstream[u] && upstream[u])
+        })
+        .collect()
 }

@@ -134,6 +134,9 @@ pub struct LinearSolverCounts {
     pub solves: usize,
     /// Wall time of the solves, s.
     pub solve_time_s: f64,
+    /// Iterative-refinement steps inside the solves (each one more solve with the factors and a
+    /// product with the matrix), summed over the right-hand sides.
+    pub refinement_steps: usize,
     /// Factorizations whose inertia was not the one asked for, so the optimizer perturbed the
     /// matrix and factored again.
     pub wrong_inertia: usize,

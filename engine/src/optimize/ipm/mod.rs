@@ -256,6 +256,7 @@ impl Optimizer for Ipm {
             factor_time_s: s.factor_secs,
             solves: s.solves,
             solve_time_s: s.solve_secs,
+            refinement_steps: s.refine_steps,
             wrong_inertia: s.wrong_inertia,
             skipped_trials: s.skipped_trials,
             dimension: s.dim,
