@@ -39,8 +39,15 @@ pub struct AutoDiff<C, K> {
     reads: Vec<Vec<usize>>,
     /// Nonzeros in columns held constant (`restrict_first_order`): written as zero, not computed.
     inactive: Vec<usize>,
-    /// The whole pattern's colour count, seeds and reads while restricted, to go back to.
-    unrestricted: Option<FirstOrderPasses>,
+    /// The whole pattern's colour count, seeds and reads, to go back to.
+    whole: FirstOrderPasses,
+    /// The columns that move (all, unless `restrict_first_order` said otherwise).
+    moving: Vec<bool>,
+    /// The columns whose every partial is declared constant.
+    constant: Vec<bool>,
+    /// The constant columns' partials among the moving ones, once computed: later
+    /// linearizations write them and seed only the other columns.
+    kept: Option<Vec<(usize, f64)>>,
     dual_in: Vec<Dual64>,
     dual_states: Vec<Dual64>,
     dual_out: Vec<Dual64>,
@@ -111,6 +118,19 @@ impl<C, K> AutoDiff<C, K> {
         for (nz, &c) in pattern.cols.iter().enumerate() {
             reads[pattern.colour[c]].push(nz);
         }
+        let whole = (pattern.colours, seeds.clone(), reads.clone());
+        let moving = vec![true; pattern.ncols];
+        let mut constant = vec![false; pattern.ncols];
+        let mut varying = vec![false; pattern.ncols];
+        for (&r, &c) in pattern.rows.iter().zip(&pattern.cols) {
+            match second.get(&(r, c)) {
+                Some((Linearity::Constant, _)) => constant[c] = true,
+                _ => varying[c] = true,
+            }
+        }
+        for (k, v) in constant.iter_mut().zip(&varying) {
+            *k &= !v;
+        }
         let (n_in, n_out) = (io.input_len(), io.output_len());
         let plan = std::sync::OnceLock::new();
         let hyper_seeds = seeds.clone();
@@ -129,7 +149,10 @@ impl<C, K> AutoDiff<C, K> {
             seeds,
             reads,
             inactive: Vec::new(),
-            unrestricted: None,
+            whole,
+            moving,
+            constant,
+            kept: None,
             dual_in: vec![Dual64::from(0.0); n_in],
             dual_states: vec![Dual64::from(0.0); if implicit { n_out } else { 0 }],
             dual_out: vec![Dual64::from(0.0); n_out],
@@ -170,50 +193,74 @@ impl<C, K> AutoDiff<C, K> {
         self.hyper_seeds = seeds_of(&sub);
     }
 
-    /// Recolours the first-order passes over the pattern's entries in the marked columns only.
-    /// The entries of the other columns are written as zero: the caller holds those columns
-    /// constant, so their partials would be computed and never read.
+    /// Marks the columns that move and replans the first-order passes over them. The entries
+    /// of the other columns are written as zero: the caller holds those columns constant, so
+    /// their partials would be computed and never read.
     fn restrict_first(&mut self, columns: &[bool]) {
+        self.moving = (0..self.pattern.ncols)
+            .map(|c| columns.get(c).copied().unwrap_or(true))
+            .collect();
+        self.kept = None;
+        let moving = self.moving.clone();
+        self.plan_first(&moving);
+        self.inactive = (0..self.pattern.nnz())
+            .filter(|&nz| !self.moving[self.pattern.cols[nz]])
+            .collect();
+    }
+
+    /// Plans the first-order passes to seed the marked columns only (the whole pattern's passes
+    /// when every column with an entry is marked).
+    fn plan_first(&mut self, seeded: &[bool]) {
         let p = &self.pattern;
-        let col = |c: usize| columns.get(c).copied().unwrap_or(true);
-        if p.cols.iter().all(|&c| col(c)) {
-            if let Some((colours, seeds, reads)) = self.unrestricted.take() {
-                (self.colours, self.seeds, self.reads) = (colours, seeds, reads);
-                self.inactive.clear();
-            }
+        if p.cols.iter().all(|&c| seeded[c]) {
+            (self.colours, self.seeds, self.reads) = self.whole.clone();
             return;
         }
         let positions: Vec<(usize, usize)> = p
             .rows
             .iter()
             .zip(&p.cols)
-            .filter(|&(_, &c)| col(c))
+            .filter(|&(_, &c)| seeded[c])
             .map(|(&r, &c)| (r, c))
             .collect();
         let sub = Pattern::new(p.nrows, p.ncols, positions);
         let mut reads = vec![Vec::new(); sub.colours];
-        let mut inactive = Vec::new();
         for (nz, &c) in p.cols.iter().enumerate() {
-            if col(c) {
+            if seeded[c] {
                 reads[sub.colour[c]].push(nz);
-            } else {
-                inactive.push(nz);
             }
         }
-        let seeds = seeds_of(&sub);
-        let whole = (
-            std::mem::replace(&mut self.colours, sub.colours),
-            std::mem::replace(&mut self.seeds, seeds),
-            std::mem::replace(&mut self.reads, reads),
-        );
-        self.unrestricted.get_or_insert(whole);
-        self.inactive = inactive;
+        self.seeds = seeds_of(&sub);
+        self.reads = reads;
+        self.colours = sub.colours;
     }
 
-    /// Writes the constant columns' entries as zero.
-    fn zero_inactive(&self, values: &mut [f64]) {
+    /// Before the passes: the held columns' entries as zero, the kept constant ones.
+    fn write_known(&self, values: &mut [f64]) {
         for &nz in &self.inactive {
             values[nz] = 0.0;
+        }
+        for &(nz, v) in self.kept.iter().flatten() {
+            values[nz] = v;
+        }
+    }
+
+    /// After the first passes: keeps the constant columns' partials and replans the passes
+    /// without them.
+    fn keep_constants(&mut self, values: &[f64]) {
+        if self.kept.is_some() {
+            return;
+        }
+        let (p, moving, constant) = (&self.pattern, &self.moving, &self.constant);
+        let kept: Vec<(usize, f64)> = (0..p.nnz())
+            .filter(|&nz| moving[p.cols[nz]] && constant[p.cols[nz]])
+            .map(|nz| (nz, values[nz]))
+            .collect();
+        let any = !kept.is_empty();
+        self.kept = Some(kept);
+        if any {
+            let seeded: Vec<bool> = moving.iter().zip(constant).map(|(m, c)| *m && !c).collect();
+            self.plan_first(&seeded);
         }
     }
 
@@ -433,7 +480,7 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         _outputs: &[f64],
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
-        self.zero_inactive(values);
+        self.write_known(values);
         if self.colours > LANE_THRESHOLD {
             for first in (0..self.colours).step_by(LANES) {
                 self.seed_lanes(inputs, first);
@@ -443,17 +490,19 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
                 )?;
                 self.harvest_lanes(first, values);
             }
-            return check_partials_finite(values);
+        } else {
+            for k in 0..self.colours {
+                self.seed(inputs, &[], k);
+                self.component.compute(
+                    &Inputs::new(&self.dual_in),
+                    &mut Outputs::new(&mut self.dual_out),
+                )?;
+                self.harvest(k, values);
+            }
         }
-        for k in 0..self.colours {
-            self.seed(inputs, &[], k);
-            self.component.compute(
-                &Inputs::new(&self.dual_in),
-                &mut Outputs::new(&mut self.dual_out),
-            )?;
-            self.harvest(k, values);
-        }
-        check_partials_finite(values)
+        check_partials_finite(values)?;
+        self.keep_constants(values);
+        Ok(())
     }
 
     fn dual_passes(&self) -> usize {
@@ -611,7 +660,7 @@ impl<C: ImplicitComponent> Discipline for AutoDiff<C, ImplicitKind> {
         outputs: &[f64],
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
-        self.zero_inactive(values);
+        self.write_known(values);
         for k in 0..self.colours {
             self.seed(inputs, outputs, k);
             self.component.residual(
@@ -621,7 +670,9 @@ impl<C: ImplicitComponent> Discipline for AutoDiff<C, ImplicitKind> {
             )?;
             self.harvest(k, values);
         }
-        check_partials_finite(values)
+        check_partials_finite(values)?;
+        self.keep_constants(values);
+        Ok(())
     }
 
     fn dual_passes(&self) -> usize {
@@ -821,6 +872,69 @@ mod tests {
         let mut again = vec![0.0; nnz];
         d.linearize(&inputs, &[], &mut again).unwrap();
         assert_eq!(again, full);
+    }
+
+    /// y_k = 3 a_k + v_k², its partials in `a` declared constant.
+    struct HalfConstant {
+        h: Option<(Input, Input, Output)>,
+    }
+
+    impl ExplicitComponent for HalfConstant {
+        fn setup(&mut self, io: &mut Io) {
+            let n = io.nodes();
+            let a = io.add_input("a", VarSpec::vector(n, 0.0));
+            let v = io.add_input("v", VarSpec::vector(n, 0.0));
+            let y = io.add_output("y", VarSpec::vector(n, 0.0));
+            io.declare_constant_partials(y, a, Sparsity::Diagonal);
+            io.declare_partials(y, v, Sparsity::Diagonal);
+            self.h = Some((a, v, y));
+        }
+        fn compute<S: Scalar>(
+            &self,
+            i: &Inputs<S>,
+            o: &mut Outputs<S>,
+        ) -> Result<(), ComputeError> {
+            let (a, v, y) = self.h.unwrap();
+            for k in 0..i[v].len() {
+                o[y][k] = i[a][k] * 3.0 + i[v][k] * i[v][k];
+            }
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn constant_partials_are_computed_once_and_kept() {
+        let n = 4;
+        let mut d = AutoDiff::explicit_on(HalfConstant { h: None }, n).unwrap();
+        assert_eq!(d.dual_passes(), 2);
+        let p = d.pattern().clone();
+        let check = |values: &[f64], v: &[f64]| {
+            for (nz, &got) in values.iter().enumerate() {
+                let (r, c) = (p.rows[nz], p.cols[nz]);
+                let want = if c < n { 3.0 } else { 2.0 * v[r] };
+                assert_eq!(got, want, "entry ({r}, {c})");
+            }
+        };
+        for (k, v) in [[0.5, -1.0, 2.0, 0.0], [1.5, 4.0, -3.0, 0.25]]
+            .iter()
+            .enumerate()
+        {
+            let inputs: Vec<f64> = (0..n).map(|j| j as f64).chain(v.iter().copied()).collect();
+            let mut values = vec![f64::NAN; p.nnz()];
+            d.linearize(&inputs, &[], &mut values).unwrap();
+            check(&values, v);
+            // after the first linearization only v's column is seeded
+            assert_eq!(d.dual_passes(), 1, "linearization {k}");
+        }
+        // a restriction plans afresh: the constants are computed again on the next call
+        d.restrict_first_order(&[]);
+        assert_eq!(d.dual_passes(), 2);
+        let v = [2.0, 2.0, -2.0, 1.0];
+        let inputs: Vec<f64> = (0..n).map(|j| j as f64).chain(v).collect();
+        let mut values = vec![f64::NAN; p.nnz()];
+        d.linearize(&inputs, &[], &mut values).unwrap();
+        check(&values, &v);
+        assert_eq!(d.dual_passes(), 1);
     }
 
     #[test]
