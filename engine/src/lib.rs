@@ -16,6 +16,7 @@ pub mod driver;
 pub mod error;
 pub mod expr;
 pub mod linalg;
+pub mod memo;
 pub mod model;
 pub mod nlp;
 pub mod optimize;

@@ -23,7 +23,8 @@ use crate::options::require_positive;
 use schemars::JsonSchema;
 use serde::Deserialize;
 use solstice_engine::prelude::*;
-use std::sync::{Mutex, OnceLock};
+use solstice_engine::memo::Memo;
+use std::sync::Arc;
 
 fn default_grid() -> Vec<f64> {
     (0..=28).map(|k| 0.2 + 0.05 * k as f64).collect()
@@ -144,26 +145,11 @@ impl PerformanceTable {
     /// grid: every receding horizon builds its `propeller_curves` anew, and these are only their
     /// inputs' defaults, a BEM sweep each time for the same numbers.
     fn table_4(grid: &[f64]) -> Result<(Vec<f64>, Vec<f64>), String> {
-        type Kept = Mutex<Vec<(Vec<u64>, (Vec<f64>, Vec<f64>))>>;
-        static KEPT: OnceLock<Kept> = OnceLock::new();
+        type Tables = Arc<(Vec<f64>, Vec<f64>)>;
+        static KEPT: Memo<Vec<u64>, Tables> = Memo::new(16);
         let key: Vec<u64> = grid.iter().map(|j| j.to_bits()).collect();
-        let kept = KEPT.get_or_init(|| Mutex::new(Vec::new()));
-        let found = |k: &Kept| {
-            k.lock()
-                .ok()
-                .and_then(|v| v.iter().find(|(g, _)| *g == key).map(|(_, t)| t.clone()))
-        };
-        if let Some(tables) = found(kept) {
-            return Ok(tables);
-        }
-        let tables = Self::sweep_table_4(grid)?;
-        if let Ok(mut v) = kept.lock() {
-            if v.len() >= 16 {
-                v.clear();
-            }
-            v.push((key, tables.clone()));
-        }
-        Ok(tables)
+        let tables = KEPT.get_or_try_insert_with(key, |_| Self::sweep_table_4(grid).map(Arc::new))?;
+        Ok((tables.0.clone(), tables.1.clone()))
     }
 
     /// The BEM sweep behind [`PerformanceTable::table_4`].

@@ -22,7 +22,8 @@ use serde::Deserialize;
 use solar_positioning::time::JulianDate;
 use solar_positioning::{Location, RefractionCorrection, SolarPositions};
 use solstice_engine::prelude::*;
-use std::sync::{Arc, Mutex, OnceLock};
+use solstice_engine::memo::Memo;
+use std::sync::Arc;
 
 /// Options of `solar.position`; the defaults are the paper's site and design day.
 #[derive(Clone, Debug, PartialEq, Deserialize, JsonSchema)]
@@ -103,9 +104,6 @@ pub struct SunTable {
 /// and sweeps over sites).
 const KEPT_TABLES: usize = 8;
 
-/// The kept tables, each with the options it was tabulated for, oldest first.
-type KeptTables = Mutex<Vec<(PositionOptions, Arc<SunTable>)>>;
-
 impl SunTable {
     /// Tabulates SPA over the day for these options.
     pub fn tabulate(options: &PositionOptions) -> Result<Self, String> {
@@ -133,25 +131,8 @@ impl SunTable {
     /// The table for these options, tabulated on first use and shared after (the most recent
     /// [`KEPT_TABLES`] sets of options are kept).
     pub fn for_site(options: &PositionOptions) -> Result<Arc<Self>, String> {
-        static TABLES: OnceLock<KeptTables> = OnceLock::new();
-        let tables = TABLES.get_or_init(|| Mutex::new(Vec::new()));
-        if let Ok(kept) = tables.lock() {
-            if let Some((_, t)) = kept.iter().find(|(o, _)| o == options) {
-                return Ok(t.clone());
-            }
-        }
-        let table = Arc::new(Self::tabulate(options)?);
-        if let Ok(mut kept) = tables.lock() {
-            // another thread may have tabulated the same options meanwhile: keep one table
-            if let Some((_, t)) = kept.iter().find(|(o, _)| o == options) {
-                return Ok(t.clone());
-            }
-            if kept.len() >= KEPT_TABLES {
-                kept.remove(0);
-            }
-            kept.push((options.clone(), table.clone()));
-        }
-        Ok(table)
+        static TABLES: Memo<PositionOptions, Arc<SunTable>> = Memo::new(KEPT_TABLES);
+        TABLES.get_or_try_insert_with(options.clone(), |o| Self::tabulate(o).map(Arc::new))
     }
 }
 

@@ -7,8 +7,8 @@
 //! component costs a fixed number of passes independent of the node count.
 
 use serde::{Deserialize, Serialize};
-use std::hash::BuildHasher;
-use std::sync::{Arc, Mutex, OnceLock};
+use crate::memo::Memo;
+use std::sync::Arc;
 
 /// The structure of one `∂ of / ∂ wrt` block.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -105,17 +105,11 @@ impl Pattern {
     }
 }
 
-/// One colouring kept by [`kept_colouring`]: the pattern it is of, and its colours.
-struct KeptColouring {
-    hash: u64,
-    shape: (usize, usize),
-    rows: Vec<usize>,
-    cols: Vec<usize>,
-    colouring: Arc<(Vec<usize>, usize)>,
-}
-
-/// Patterns kept at most; the store starts over when full.
+/// Patterns kept at most; the oldest goes first when full.
 const KEPT_COLOURINGS: usize = 256;
+
+/// A pattern's shape and entries, and its colouring.
+type KeptColourings = Memo<(usize, usize, Vec<usize>, Vec<usize>), Arc<(Vec<usize>, usize)>>;
 
 /// [`colour_columns`] of a pattern seen before, from a process-wide store. A receding horizon
 /// builds the same components on the same node count for every horizon, and the greedy
@@ -126,34 +120,12 @@ fn kept_colouring(
     rows: &[usize],
     cols: &[usize],
 ) -> (Vec<usize>, usize) {
-    static KEPT: OnceLock<Mutex<Vec<KeptColouring>>> = OnceLock::new();
-    let hash =
-        foldhash::fast::FixedState::with_seed(0x50_4c_53).hash_one((nrows, ncols, rows, cols));
-    let kept = KEPT.get_or_init(|| Mutex::new(Vec::new()));
-    let same = |k: &KeptColouring| {
-        k.hash == hash && k.shape == (nrows, ncols) && k.rows == rows && k.cols == cols
-    };
-    if let Some(c) = kept
-        .lock()
-        .ok()
-        .and_then(|v| v.iter().find(|k| same(k)).map(|k| k.colouring.clone()))
-    {
-        return (c.0.clone(), c.1);
-    }
-    let colouring = colour_columns(nrows, ncols, rows, cols);
-    if let Ok(mut v) = kept.lock() {
-        if v.len() >= KEPT_COLOURINGS {
-            v.clear();
-        }
-        v.push(KeptColouring {
-            hash,
-            shape: (nrows, ncols),
-            rows: rows.to_vec(),
-            cols: cols.to_vec(),
-            colouring: Arc::new(colouring.clone()),
-        });
-    }
-    colouring
+    static KEPT: KeptColourings = Memo::new(KEPT_COLOURINGS);
+    let key = (nrows, ncols, rows.to_vec(), cols.to_vec());
+    let kept = KEPT.get_or_insert_with(key, |(nr, nc, r, c)| {
+        Arc::new(colour_columns(*nr, *nc, r, c))
+    });
+    (kept.0.clone(), kept.1)
 }
 
 /// Greedy distance-1 colouring of columns; returns each column's colour and the colour count.
