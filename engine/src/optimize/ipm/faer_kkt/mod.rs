@@ -7,7 +7,8 @@
 //! SRHALE horizon (same iterations), and no crate offers an inertia-revealing sparse solver
 //! behind pounce's interface. faer does the symbolic and numeric factorization; this module is
 //! the adapter: the matrix layout, an ordering that pairs each multiplier row with a variable
-//! (`ordering`), the inertia count, and refinement.
+//! (`ordering`), the matrix kept in that order between factorizations (`permuted`), the
+//! inertia count, and refinement.
 //!
 //! Two factorizations:
 //! - **LBLᵀ** (`pivoting`, the default): faer's supernodal factorization with Bunch–Kaufman
@@ -75,10 +76,12 @@ use std::rc::Rc;
 use std::time::Instant;
 
 mod ordering;
+mod permuted;
 #[cfg(test)]
 mod tests;
 
 pub use ordering::kkt_pair_ordering;
+use permuted::Permuted;
 
 /// Fill-reducing ordering used at symbolic time (plain AMD for tests and diagnosis).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -239,8 +242,12 @@ pub struct FaerLdlt {
     values: Vec<f64>,
     /// position of the diagonal entry of each column in `values`
     diag_pos: Vec<usize>,
+    /// The analysis of the permuted matrix, with the ordering already applied (identity).
     symbolic: Option<SymbolicCholesky<usize>>,
+    /// The fill-reducing ordering: `fwd[k]` is the original row eliminated k-th.
     fwd: Vec<usize>,
+    /// The matrix in that order, refilled at each factorization.
+    permuted: Permuted,
     l_values: Vec<f64>,
     /// The LBLᵀ's 2×2 block off-diagonals (zero at a 1×1 pivot) and its intranode pivoting
     /// permutation, forward and inverse.
@@ -265,6 +272,8 @@ pub struct FaerLdlt {
     work_x: Vec<f64>,
     work_r: Vec<f64>,
     work_best: Vec<f64>,
+    /// a right-hand side in the factorization's order
+    work_perm: Vec<f64>,
     local: FaerLdltStats,
     /// Where the counters go when the backend is dropped (the optimizer's timing breakdown).
     sink: Option<Rc<RefCell<FaerLdltStats>>>,
@@ -317,6 +326,7 @@ impl FaerLdlt {
             diag_pos: Vec::new(),
             symbolic: None,
             fwd: Vec::new(),
+            permuted: Permuted::default(),
             l_values: Vec::new(),
             subdiag: Vec::new(),
             pivot_fwd: Vec::new(),
@@ -337,6 +347,7 @@ impl FaerLdlt {
             work_x: Vec::new(),
             work_r: Vec::new(),
             work_best: Vec::new(),
+            work_perm: Vec::new(),
             local: FaerLdltStats::default(),
             sink: None,
             trials: UnperturbedTrials::default(),
@@ -418,11 +429,13 @@ impl FaerLdlt {
         } else {
             self.n_neg_known.unwrap_or(self.n_neg_structural)
         };
-        for (i, s) in self.signs.iter_mut().enumerate() {
+        // in the factorization's order: pivot k is original row fwd[k]
+        for (s, &i) in self.signs.iter_mut().zip(&self.fwd) {
             *s = if i + n_neg < n { 1 } else { -1 };
         }
 
         // --- numeric factorization -----------------------------------------
+        self.permuted.scatter(&self.values);
         let (Some(symbolic), Some(mut mem)) = (self.symbolic.take(), self.mem.take()) else {
             self.bump(|s| s.fatal += 1);
             return ESymSolverStatus::FatalError;
@@ -447,9 +460,9 @@ impl FaerLdlt {
         let n = self.dim;
         let eps = self.opts.pivot_eps;
         let delta = self.opts.pivot_delta;
-        let col_ptr = &self.col_ptr;
-        let row_idx = &self.row_idx;
-        let values = &self.values;
+        let col_ptr = &self.permuted.col_ptr;
+        let row_idx = &self.permuted.row_idx;
+        let values = &self.permuted.values;
         let signs = &self.signs;
         let use_signs = self.opts.sign_regularization;
         let l_values = &mut self.l_values;
@@ -639,7 +652,8 @@ impl FaerLdlt {
         n_neg: usize,
     ) -> ESymSolverStatus {
         let n = self.dim;
-        let (col_ptr, row_idx, values) = (&self.col_ptr, &self.row_idx, &self.values);
+        let pm = &self.permuted;
+        let (col_ptr, row_idx, values) = (&pm.col_ptr, &pm.row_idx, &pm.values);
         let (l_values, subdiag) = (&mut self.l_values, &mut self.subdiag);
         let (fwd, inv) = (&mut self.pivot_fwd, &mut self.pivot_inv);
         let res = catch_unwind(AssertUnwindSafe(|| {
@@ -742,32 +756,42 @@ impl FaerLdlt {
         self.order_split = n_neg_for_order;
         let col_ptr = &self.col_ptr;
         let row_idx = &self.row_idx;
-        let res = catch_unwind(AssertUnwindSafe(|| {
-            let a = SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx);
-            let params = CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: threshold,
-                ..Default::default()
-            };
-            match ordering {
-                OrderingKind::Amd => {
-                    factorize_symbolic_cholesky(a, Side::Lower, SymmetricOrdering::Amd, params).ok()
-                }
-                OrderingKind::KktPairs => {
-                    let fwd = kkt_pair_ordering(n, col_ptr, row_idx, n_neg_for_order)?;
-                    let mut inv = vec![0usize; n];
-                    for (k, &i) in fwd.iter().enumerate() {
-                        inv[i] = k;
-                    }
-                    let perm = faer::perm::PermRef::new_checked(&fwd, &inv, n);
-                    factorize_symbolic_cholesky(
-                        a,
-                        Side::Lower,
-                        SymmetricOrdering::Custom(perm),
-                        params,
-                    )
-                    .ok()
-                }
+        let params = CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: threshold,
+            ..Default::default()
+        };
+        // the ordering first, then the analysis of the matrix put in that order
+        let fwd = catch_unwind(AssertUnwindSafe(|| match ordering {
+            OrderingKind::Amd => {
+                let a = SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx);
+                let s = factorize_symbolic_cholesky(a, Side::Lower, SymmetricOrdering::Amd, params)
+                    .ok()?;
+                Some(match s.perm() {
+                    Some(p) => p.arrays().0.to_vec(),
+                    None => (0..n).collect(),
+                })
             }
+            OrderingKind::KktPairs => kkt_pair_ordering(n, col_ptr, row_idx, n_neg_for_order),
+        }));
+        let Ok(Some(fwd)) = fwd else {
+            return self.fail_structure();
+        };
+        if fwd.len() != n {
+            return self.fail_structure();
+        }
+        let mut inv = vec![NONE; n];
+        for (k, &i) in fwd.iter().enumerate() {
+            if i >= n || inv[i] != NONE {
+                return self.fail_structure();
+            }
+            inv[i] = k;
+        }
+        let permuted = Permuted::new(n, col_ptr, row_idx, &inv);
+        // faer analyses an unpermuted matrix as given, as its upper triangle
+        let (upper_ptr, upper_rows) = permuted.upper_pattern();
+        let res = catch_unwind(AssertUnwindSafe(|| {
+            let a = SymbolicSparseColMatRef::new_checked(n, n, &upper_ptr, None, &upper_rows);
+            factorize_symbolic_cholesky(a, Side::Upper, SymmetricOrdering::Identity, params).ok()
         }));
         let symbolic = match res {
             Ok(Some(s)) => s,
@@ -781,10 +805,8 @@ impl FaerLdlt {
         let Ok(mem) = MemBuffer::try_new(req) else {
             return self.fail_structure();
         };
-        self.fwd = match symbolic.perm() {
-            Some(p) => p.arrays().0.to_vec(),
-            None => (0..n).collect(),
-        };
+        self.fwd = fwd;
+        self.permuted = permuted;
         self.l_values = vec![0.0; symbolic.len_val()];
         self.subdiag = vec![0.0; n];
         self.pivot_fwd = vec![0; n];
@@ -835,30 +857,40 @@ impl FaerLdlt {
         let (Some(symbolic), Some(mem)) = (self.symbolic.as_ref(), self.mem.as_mut()) else {
             return false;
         };
+        // into the factorization's order and back (the analysis holds no permutation)
+        let w = &mut self.work_perm;
+        for (wk, &i) in w.iter_mut().zip(&self.fwd) {
+            *wk = x[i];
+        }
         let lv = &self.l_values;
-        if self.opts.pivoting {
+        let solved = if self.opts.pivoting {
             let (sub, fwd, inv) = (&self.subdiag, &self.pivot_fwd, &self.pivot_inv);
-            return catch_unwind(AssertUnwindSafe(|| {
+            catch_unwind(AssertUnwindSafe(|| {
                 let perm = faer::perm::PermRef::new_checked(fwd, inv, n);
                 IntranodeLbltRef::new(symbolic, lv, sub, perm).solve_in_place_with_conj(
                     Conj::No,
-                    MatMut::from_column_major_slice_mut(x, n, 1),
+                    MatMut::from_column_major_slice_mut(w, n, 1),
                     Par::Seq,
                     MemStack::new(mem),
                 );
             }))
-            .is_ok();
+            .is_ok()
+        } else {
+            catch_unwind(AssertUnwindSafe(|| {
+                let ldlt = LdltRef::new(symbolic, lv);
+                ldlt.solve_in_place_with_conj(
+                    Conj::No,
+                    MatMut::from_column_major_slice_mut(w, n, 1),
+                    Par::Seq,
+                    MemStack::new(mem),
+                );
+            }))
+            .is_ok()
+        };
+        for (&wk, &i) in w.iter().zip(&self.fwd) {
+            x[i] = wk;
         }
-        catch_unwind(AssertUnwindSafe(|| {
-            let ldlt = LdltRef::new(symbolic, lv);
-            ldlt.solve_in_place_with_conj(
-                Conj::No,
-                MatMut::from_column_major_slice_mut(x, n, 1),
-                Par::Seq,
-                MemStack::new(mem),
-            );
-        }))
-        .is_ok()
+        solved
     }
 
     /// Solve one column in place with refinement; returns the backward error
@@ -993,6 +1025,7 @@ impl SparseSymLinearSolverInterface for FaerLdlt {
         self.work_x = vec![0.0; n];
         self.work_r = vec![0.0; n];
         self.work_best = vec![0.0; n];
+        self.work_perm = vec![0.0; n];
         self.structure_ok = true;
         if n == 0 {
             return ESymSolverStatus::Success;
