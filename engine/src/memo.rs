@@ -93,7 +93,9 @@ impl<K: PartialEq, V: Clone> Memo<K, V> {
     /// The list, even after a panic elsewhere while it was locked: its entries are whole
     /// values pushed or popped in one step, so a poisoned lock still guards a sound list.
     fn lock(&self) -> MutexGuard<'_, VecDeque<(K, V)>> {
-        self.kept.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+        self.kept
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
     }
 }
 
@@ -111,13 +113,22 @@ mod tests {
             calls.fetch_add(1, Ordering::Relaxed);
             Ok(Arc::new(k.1.iter().map(|x| x * x).collect::<Vec<_>>()))
         };
-        let a = M.get_or_try_insert_with((1, vec![2.0, 3.0]), square).unwrap();
-        let b = M.get_or_try_insert_with((1, vec![2.0, 3.0]), square).unwrap();
+        let a = M
+            .get_or_try_insert_with((1, vec![2.0, 3.0]), square)
+            .unwrap();
+        let b = M
+            .get_or_try_insert_with((1, vec![2.0, 3.0]), square)
+            .unwrap();
         assert_eq!(*a, vec![4.0, 9.0]);
-        assert!(Arc::ptr_eq(&a, &b), "the second call must return the kept value");
+        assert!(
+            Arc::ptr_eq(&a, &b),
+            "the second call must return the kept value"
+        );
         assert_eq!(calls.load(Ordering::Relaxed), 1);
         // a key that differs in one float is another key
-        let c = M.get_or_try_insert_with((1, vec![2.0, 3.5]), square).unwrap();
+        let c = M
+            .get_or_try_insert_with((1, vec![2.0, 3.5]), square)
+            .unwrap();
         assert_eq!(*c, vec![4.0, 12.25]);
         assert_eq!(calls.load(Ordering::Relaxed), 2);
         assert_eq!(M.len(), 2);
@@ -129,7 +140,10 @@ mod tests {
         let failed: Result<u32, String> = M.get_or_try_insert_with(7, |_| Err("no".into()));
         assert_eq!(failed, Err("no".to_string()));
         assert!(M.is_empty());
-        assert_eq!(M.get_or_try_insert_with(7, |k| Ok::<_, String>(k + 1)), Ok(8));
+        assert_eq!(
+            M.get_or_try_insert_with(7, |k| Ok::<_, String>(k + 1)),
+            Ok(8)
+        );
         assert_eq!(M.get(&7), Some(8));
     }
 
@@ -137,7 +151,8 @@ mod tests {
     fn a_full_store_drops_its_oldest_value() {
         static M: Memo<u32, u32> = Memo::new(2);
         for k in 0..3 {
-            M.get_or_try_insert_with(k, |k| Ok::<_, ()>(10 * k)).unwrap();
+            M.get_or_try_insert_with(k, |k| Ok::<_, ()>(10 * k))
+                .unwrap();
         }
         assert_eq!(M.len(), 2);
         assert_eq!(M.get(&0), None, "the oldest goes first");

@@ -22,8 +22,8 @@ use super::{Bem, BemOptions};
 use crate::options::require_positive;
 use schemars::JsonSchema;
 use serde::Deserialize;
-use solstice_engine::prelude::*;
 use solstice_engine::memo::Memo;
+use solstice_engine::prelude::*;
 use std::sync::Arc;
 
 fn default_grid() -> Vec<f64> {
@@ -148,7 +148,8 @@ impl PerformanceTable {
         type Tables = Arc<(Vec<f64>, Vec<f64>)>;
         static KEPT: Memo<Vec<u64>, Tables> = Memo::new(16);
         let key: Vec<u64> = grid.iter().map(|j| j.to_bits()).collect();
-        let tables = KEPT.get_or_try_insert_with(key, |_| Self::sweep_table_4(grid).map(Arc::new))?;
+        let tables =
+            KEPT.get_or_try_insert_with(key, |_| Self::sweep_table_4(grid).map(Arc::new))?;
         Ok((tables.0.clone(), tables.1.clone()))
     }
 

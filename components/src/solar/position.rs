@@ -21,8 +21,8 @@ use schemars::JsonSchema;
 use serde::Deserialize;
 use solar_positioning::time::JulianDate;
 use solar_positioning::{Location, RefractionCorrection, SolarPositions};
-use solstice_engine::prelude::*;
 use solstice_engine::memo::Memo;
+use solstice_engine::prelude::*;
 use std::sync::Arc;
 
 /// Options of `solar.position`; the defaults are the paper's site and design day.

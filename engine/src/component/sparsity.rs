@@ -6,8 +6,8 @@
 //! as a time-vectorized component declares, needs one colour whatever its size, so such a
 //! component costs a fixed number of passes independent of the node count.
 
-use serde::{Deserialize, Serialize};
 use crate::memo::Memo;
+use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
 /// The structure of one `∂ of / ∂ wrt` block.
