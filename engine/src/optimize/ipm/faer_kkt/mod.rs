@@ -315,6 +315,17 @@ impl std::fmt::Debug for FaerLdlt {
 
 const NONE: usize = usize::MAX;
 
+/// Whether every value is finite, in one pass without early exit, which the compiler can
+/// vectorize (a value is infinite or NaN when its exponent bits are all set). L is scanned
+/// after every factorization, and `any(is_finite)` stays a scalar loop.
+fn all_finite(values: &[f64]) -> bool {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    values
+        .iter()
+        .fold(0u64, |bad, v| bad | u64::from(v.to_bits() & EXPONENT == EXPONENT))
+        == 0
+}
+
 impl FaerLdlt {
     pub fn new(opts: FaerLdltOptions) -> Self {
         Self {
@@ -724,7 +735,7 @@ impl FaerLdlt {
                 k += 2;
             }
         }
-        if singular || self.l_values.iter().any(|v| !v.is_finite()) {
+        if singular || !all_finite(&self.l_values) {
             self.bump(|s| s.singular += 1);
             return ESymSolverStatus::Singular;
         }
@@ -907,7 +918,7 @@ impl FaerLdlt {
         let mut steps = 0usize;
         if ok {
             loop {
-                if x.iter().any(|v| !v.is_finite()) {
+                if !all_finite(&x) {
                     break;
                 }
                 self.matvec(&x, &mut r);

@@ -395,3 +395,18 @@ fn unperturbed_trials_after_a_wrong_inertia_are_skipped_then_probed() {
     // more skips than systems: only the first trial is factored
     assert_eq!(run(5)[4], (WrongInertia, 3, 2));
 }
+
+#[test]
+fn all_finite_finds_any_infinite_or_nan_value() {
+    let mut v = vec![0.0, -0.0, 1.0, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 5e-324, -3.5];
+    assert!(super::all_finite(&v));
+    assert!(super::all_finite(&[]));
+    for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, -f64::NAN] {
+        for at in [0, 3, 7] {
+            let keep = v[at];
+            v[at] = bad;
+            assert!(!super::all_finite(&v), "{bad} at {at}");
+            v[at] = keep;
+        }
+    }
+}
