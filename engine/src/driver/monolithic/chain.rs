@@ -31,13 +31,22 @@ pub(super) enum Dep {
     Formula(usize),
 }
 
-/// `values[target] += factor · partial · value(source)`.
+/// `values[target] += factor · partial · values[source]` (the component is its run's).
 #[derive(Clone, Copy, Debug)]
 struct ChainOp {
     target: u32,
-    comp: u32,
     nz: u32,
+    /// The value index, with [`UNIT`] resolved to the slot that holds 1.
     source: u32,
+    factor: f64,
+}
+
+/// A component's nonzero whose column is a substituted output, for the backward sweep.
+#[derive(Clone, Copy, Debug)]
+struct AdjointOp {
+    nz: u32,
+    row: u32,
+    column: u32,
     factor: f64,
 }
 
@@ -54,9 +63,16 @@ pub(super) struct Chain {
     row_start: Vec<usize>,
     /// Variable of each entry.
     row_var: Vec<usize>,
-    /// Value of each entry: `∂(row)/∂(variable)`.
+    /// Value of each entry: `∂(row)/∂(variable)`, and one more slot holding 1 (where
+    /// [`UNIT`] points inside the flat op lists).
     values: Vec<f64>,
     ops: Vec<ChainOp>,
+    /// Consecutive runs of `ops` by component: (component, end of its run).
+    runs: Vec<(usize, usize)>,
+    /// Each component's rows that are substituted outputs (in execution order's components).
+    formula_rows: Vec<Vec<u32>>,
+    /// Each component's nonzeros whose column is a substituted output.
+    adjoint_ops: Vec<Vec<AdjointOp>>,
     /// Global value and unit factor of each pattern column of each component.
     columns: Vec<Vec<(usize, f64)>>,
 }
@@ -85,6 +101,7 @@ impl Chain {
         let mut row_start = vec![0];
         let mut row_var = Vec::new();
         let mut ops = Vec::new();
+        let mut runs: Vec<(usize, usize)> = Vec::new();
         let mut slot_of = vec![u32::MAX; n_vars];
         for &c in &order {
             let slot = &core.slots[c];
@@ -111,7 +128,6 @@ impl Chain {
                             let target = entry_of(v, &mut row_var);
                             ops.push(ChainOp {
                                 target,
-                                comp: c as u32,
                                 nz: nz as u32,
                                 source: UNIT,
                                 factor,
@@ -122,7 +138,6 @@ impl Chain {
                                 let target = entry_of(row_var[e], &mut row_var);
                                 ops.push(ChainOp {
                                     target,
-                                    comp: c as u32,
                                     nz: nz as u32,
                                     source: e as u32,
                                     factor,
@@ -140,8 +155,41 @@ impl Chain {
                     dep[g] = Dep::Formula(formula[g]);
                 }
             }
+            if runs.last().map_or(0, |&(_, end)| end) < ops.len() {
+                runs.push((c, ops.len()));
+            }
         }
-        let values = vec![0.0; row_var.len()];
+        // the slot holding 1, after the entries
+        let unit_slot = row_var.len() as u32;
+        for op in &mut ops {
+            if op.source == UNIT {
+                op.source = unit_slot;
+            }
+        }
+        let mut values = vec![0.0; row_var.len() + 1];
+        values[unit_slot as usize] = 1.0;
+        let is_formula = |g: usize| g != usize::MAX && matches!(dep[g], Dep::Formula(_));
+        let mut formula_rows = vec![Vec::new(); core.slots.len()];
+        let mut adjoint_ops = vec![Vec::new(); core.slots.len()];
+        for &c in &order {
+            let slot = &core.slots[c];
+            formula_rows[c] = (0..slot.output_len)
+                .filter(|&r| is_formula(slot.output_offset + r))
+                .map(|r| r as u32)
+                .collect();
+            let p = slot.discipline.pattern();
+            adjoint_ops[c] = (0..p.nnz())
+                .filter_map(|nz| {
+                    let (gc, factor) = columns[c][p.cols[nz]];
+                    is_formula(gc).then_some(AdjointOp {
+                        nz: nz as u32,
+                        row: p.rows[nz] as u32,
+                        column: gc as u32,
+                        factor,
+                    })
+                })
+                .collect();
+        }
         Self {
             order,
             dep,
@@ -150,6 +198,9 @@ impl Chain {
             row_var,
             values,
             ops,
+            runs,
+            formula_rows,
+            adjoint_ops,
             columns,
         }
     }
@@ -200,15 +251,32 @@ impl Chain {
 
     /// Numeric chain rule from the components' current partials.
     pub fn accumulate(&mut self, core: &ModelCore) {
+        let unit = self.values.len() - 1;
         self.values.fill(0.0);
-        for op in &self.ops {
-            let partial = core.slots[op.comp as usize].partials[op.nz as usize];
-            let source = if op.source == UNIT {
-                1.0
-            } else {
-                self.values[op.source as usize]
-            };
-            self.values[op.target as usize] += op.factor * partial * source;
+        self.values[unit] = 1.0;
+        let mut start = 0;
+        for &(c, end) in &self.runs {
+            let partials = &core.slots[c].partials;
+            for op in &self.ops[start..end] {
+                let source = self.values[op.source as usize];
+                self.values[op.target as usize] += op.factor * partials[op.nz as usize] * source;
+            }
+            start = end;
+        }
+    }
+
+    /// The entries' values followed by the slot holding 1, for op lists that resolved
+    /// [`UNIT`] with [`Chain::unit_slot`].
+    pub fn values_with_unit(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// The index standing for `at` in [`Chain::values_with_unit`].
+    pub fn unit_slot(&self, at: u32) -> u32 {
+        if at == UNIT {
+            (self.values.len() - 1) as u32
+        } else {
+            at
         }
     }
 
@@ -220,21 +288,14 @@ impl Chain {
         for &c in self.order.iter().rev() {
             let slot = &core.slots[c];
             let w = &mut weights[c];
-            for (r, wr) in w.iter_mut().enumerate() {
-                let g = slot.output_offset + r;
-                if matches!(self.dep[g], Dep::Formula(_)) {
-                    *wr += ybar[g];
-                }
+            for &r in &self.formula_rows[c] {
+                w[r as usize] += ybar[slot.output_offset + r as usize];
             }
-            let p = slot.discipline.pattern();
-            for nz in 0..p.nnz() {
-                let wr = w[p.rows[nz]];
-                if wr == 0.0 {
-                    continue;
-                }
-                let (gc, factor) = self.columns[c][p.cols[nz]];
-                if matches!(self.dep[gc], Dep::Formula(_)) {
-                    ybar[gc] += wr * slot.partials[nz] * factor;
+            let partials = &slot.partials;
+            for op in &self.adjoint_ops[c] {
+                let wr = w[op.row as usize];
+                if wr != 0.0 {
+                    ybar[op.column as usize] += wr * partials[op.nz as usize] * op.factor;
                 }
             }
         }
@@ -259,11 +320,11 @@ fn component_columns(core: &ModelCore, c: usize) -> Vec<(usize, f64)> {
     cols
 }
 
-/// `H[entry] += coef · h_c[k] · value(a) · value(b)`.
+/// `H[entry] += coef · h_c[k] · value(a) · value(b)`, with the component its run's and
+/// [`UNIT`] resolved by [`Chain::unit_slot`].
 #[derive(Clone, Copy, Debug)]
 struct HessOp {
     entry: u32,
-    comp: u32,
     k: u32,
     a: u32,
     b: u32,
@@ -279,6 +340,8 @@ pub(super) struct HessianPullback {
     /// Column of each entry.
     pub cols: Vec<usize>,
     ops: Vec<HessOp>,
+    /// Consecutive runs of `ops` by component: (component, end of its run).
+    runs: Vec<(usize, usize)>,
 }
 
 impl HessianPullback {
@@ -286,6 +349,7 @@ impl HessianPullback {
     pub fn new(core: &ModelCore, chain: &Chain) -> Option<Self> {
         let mut index: HashMap<(usize, usize), u32> = HashMap::new();
         let (mut rows, mut cols, mut ops) = (Vec::new(), Vec::new(), Vec::new());
+        let mut runs: Vec<(usize, usize)> = Vec::new();
         let constant = |g: usize| g == usize::MAX;
         for &c in chain.order() {
             let hp: &HessianPattern = core.slots[c].discipline.hessian_pattern()?;
@@ -320,27 +384,41 @@ impl HessianPullback {
                         }
                         ops.push(HessOp {
                             entry,
-                            comp: c as u32,
                             k: k as u32,
-                            a,
-                            b,
+                            a: chain.unit_slot(a),
+                            b: chain.unit_slot(b),
                             coef,
                         });
                     }
                 }
             }
+            if runs.last().map_or(0, |&(_, end)| end) < ops.len() {
+                runs.push((c, ops.len()));
+            }
         }
-        Some(Self { rows, cols, ops })
+        Some(Self {
+            rows,
+            cols,
+            ops,
+            runs,
+        })
     }
 
     /// Assembles the lower triangle from the components' weighted Hessians `h[c]`.
     pub fn assemble(&self, chain: &Chain, h: &[Vec<f64>], out: &mut [f64]) {
         out.fill(0.0);
-        for op in &self.ops {
-            let w = h[op.comp as usize][op.k as usize];
-            if w != 0.0 {
-                out[op.entry as usize] += op.coef * w * chain.value(op.a) * chain.value(op.b);
+        let values = chain.values_with_unit();
+        let mut start = 0;
+        for &(c, end) in &self.runs {
+            let hc = &h[c];
+            for op in &self.ops[start..end] {
+                let w = hc[op.k as usize];
+                if w != 0.0 {
+                    out[op.entry as usize] +=
+                        op.coef * w * values[op.a as usize] * values[op.b as usize];
+                }
             }
+            start = end;
         }
     }
 }

@@ -99,6 +99,10 @@ pub struct MonolithicProblem<'a> {
     jac: Sparse,
     hess: Option<HessianPullback>,
     hess_buffers: Vec<Vec<f64>>,
+    /// The Hessian's adjoints: each component's row weights and each global's `ȳ`, kept
+    /// between calls (the globals run to tens of thousands on a horizon).
+    adjoint_weights: Vec<Vec<f64>>,
+    adjoint_ybar: Vec<f64>,
     /// Residual of each kept output at the current point.
     residual_values: Vec<f64>,
     /// Residual index of each kept output's global.
@@ -295,6 +299,8 @@ impl<'a> MonolithicProblem<'a> {
                 }
             })
             .collect();
+        let adjoint_weights = core.slots.iter().map(|s| vec![0.0; s.output_len]).collect();
+        let adjoint_ybar = vec![0.0; core.values.len()];
         let residual_values = vec![0.0; kept.len()];
         let residual_of = kept
             .iter()
@@ -312,6 +318,8 @@ impl<'a> MonolithicProblem<'a> {
             jac,
             hess,
             hess_buffers,
+            adjoint_weights,
+            adjoint_ybar,
             residual_values,
             residual_of,
             values_at: None,
@@ -625,9 +633,10 @@ impl Nlp for MonolithicProblem<'_> {
         let clock = std::time::Instant::now();
         let sigma = objective_factor * self.objective_sign();
         let core = &mut self.model.core;
-        let mut weights: Vec<Vec<f64>> =
-            core.slots.iter().map(|s| vec![0.0; s.output_len]).collect();
-        let mut ybar = vec![0.0; core.values.len()];
+        let mut weights = std::mem::take(&mut self.adjoint_weights);
+        let mut ybar = std::mem::take(&mut self.adjoint_ybar);
+        weights.iter_mut().for_each(|w| w.fill(0.0));
+        ybar.fill(0.0);
         for (k, &l) in self.kept.iter().zip(lambda) {
             weights[k.comp][k.row] += if k.explicit { -l } else { l };
         }
@@ -649,6 +658,7 @@ impl Nlp for MonolithicProblem<'_> {
             Objective::Variable(_) | Objective::Constant(_) => {}
         }
         self.chain.backward(core, &mut ybar, &mut weights);
+        let mut evaluated = Ok(());
         for &c in self.chain.order() {
             let buffer = &mut self.hess_buffers[c];
             if buffer.is_empty() {
@@ -658,8 +668,15 @@ impl Nlp for MonolithicProblem<'_> {
                 buffer.fill(0.0);
                 continue;
             }
-            core.weighted_hessian_component(c, &weights[c], buffer)?;
+            evaluated = core.weighted_hessian_component(c, &weights[c], buffer);
+            if evaluated.is_err() {
+                break;
+            }
         }
+        // the buffers go back before any error is returned
+        self.adjoint_weights = weights;
+        self.adjoint_ybar = ybar;
+        evaluated?;
         self.hessians += 1;
         let h = self.hess.as_ref().expect("checked above");
         h.assemble(&self.chain, &self.hess_buffers, values);

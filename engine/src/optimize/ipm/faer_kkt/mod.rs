@@ -320,10 +320,9 @@ const NONE: usize = usize::MAX;
 /// after every factorization, and `any(is_finite)` stays a scalar loop.
 fn all_finite(values: &[f64]) -> bool {
     const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    values
-        .iter()
-        .fold(0u64, |bad, v| bad | u64::from(v.to_bits() & EXPONENT == EXPONENT))
-        == 0
+    values.iter().fold(0u64, |bad, v| {
+        bad | u64::from(v.to_bits() & EXPONENT == EXPONENT)
+    }) == 0
 }
 
 impl FaerLdlt {

@@ -398,7 +398,16 @@ fn unperturbed_trials_after_a_wrong_inertia_are_skipped_then_probed() {
 
 #[test]
 fn all_finite_finds_any_infinite_or_nan_value() {
-    let mut v = vec![0.0, -0.0, 1.0, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 5e-324, -3.5];
+    let mut v = vec![
+        0.0,
+        -0.0,
+        1.0,
+        f64::MAX,
+        f64::MIN,
+        f64::MIN_POSITIVE,
+        5e-324,
+        -3.5,
+    ];
     assert!(super::all_finite(&v));
     assert!(super::all_finite(&[]));
     for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, -f64::NAN] {
