@@ -17,8 +17,9 @@ use crate::component::{HessianPattern, Kind};
 use crate::model::ModelCore;
 use std::collections::HashMap;
 
-/// Value index standing for a constant 1 (the derivative of a variable by itself).
-pub(super) const UNIT: u32 = u32::MAX;
+/// While the chain is built, the value index of the constant 1 (the derivative of a variable
+/// by itself), before its slot after the entries is known; [`Chain::unit`] is that slot.
+const PENDING_UNIT: u32 = u32::MAX;
 
 /// How one model value depends on the NLP variables.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,7 +37,7 @@ pub(super) enum Dep {
 struct ChainOp {
     target: u32,
     nz: u32,
-    /// The value index, with [`UNIT`] resolved to the slot that holds 1.
+    /// The value index ([`Chain::unit`] for a variable's own 1).
     source: u32,
     factor: f64,
 }
@@ -63,8 +64,8 @@ pub(super) struct Chain {
     row_start: Vec<usize>,
     /// Variable of each entry.
     row_var: Vec<usize>,
-    /// Value of each entry: `∂(row)/∂(variable)`, and one more slot holding 1 (where
-    /// [`UNIT`] points inside the flat op lists).
+    /// Value of each entry: `∂(row)/∂(variable)`, and one more slot holding 1
+    /// ([`Chain::unit`]).
     values: Vec<f64>,
     ops: Vec<ChainOp>,
     /// Consecutive runs of `ops` by component: (component, end of its run).
@@ -129,7 +130,7 @@ impl Chain {
                             ops.push(ChainOp {
                                 target,
                                 nz: nz as u32,
-                                source: UNIT,
+                                source: PENDING_UNIT,
                                 factor,
                             });
                         }
@@ -162,7 +163,7 @@ impl Chain {
         // the slot holding 1, after the entries
         let unit_slot = row_var.len() as u32;
         for op in &mut ops {
-            if op.source == UNIT {
+            if op.source == PENDING_UNIT {
                 op.source = unit_slot;
             }
         }
@@ -229,19 +230,20 @@ impl Chain {
     pub fn entries(&self, g: usize) -> Vec<(usize, u32)> {
         match self.dep[g] {
             Dep::Constant => Vec::new(),
-            Dep::Variable(v) => vec![(v, UNIT)],
+            Dep::Variable(v) => vec![(v, self.unit())],
             Dep::Formula(r) => self.row(r).collect(),
         }
     }
 
-    /// The value at an index (`UNIT` is 1).
+    /// The value at an index.
     #[inline]
     pub fn value(&self, at: u32) -> f64 {
-        if at == UNIT {
-            1.0
-        } else {
-            self.values[at as usize]
-        }
+        self.values[at as usize]
+    }
+
+    /// The index of the constant 1, the derivative of a variable by itself.
+    pub fn unit(&self) -> u32 {
+        (self.values.len() - 1) as u32
     }
 
     /// Global value and unit factor of each pattern column of component `c`.
@@ -265,19 +267,9 @@ impl Chain {
         }
     }
 
-    /// The entries' values followed by the slot holding 1, for op lists that resolved
-    /// [`UNIT`] with [`Chain::unit_slot`].
-    pub fn values_with_unit(&self) -> &[f64] {
+    /// Every value by index (the entries, then [`Chain::unit`]).
+    pub fn values(&self) -> &[f64] {
         &self.values
-    }
-
-    /// The index standing for `at` in [`Chain::values_with_unit`].
-    pub fn unit_slot(&self, at: u32) -> u32 {
-        if at == UNIT {
-            (self.values.len() - 1) as u32
-        } else {
-            at
-        }
     }
 
     /// Backward (adjoint) sweep. On entry `ybar` holds the Lagrangian's direct weights on
@@ -320,8 +312,7 @@ fn component_columns(core: &ModelCore, c: usize) -> Vec<(usize, f64)> {
     cols
 }
 
-/// `H[entry] += coef · h_c[k] · value(a) · value(b)`, with the component its run's and
-/// [`UNIT`] resolved by [`Chain::unit_slot`].
+/// `H[entry] += coef · h_c[k] · value(a) · value(b)`, with the component its run's.
 #[derive(Clone, Copy, Debug)]
 struct HessOp {
     entry: u32,
@@ -385,8 +376,8 @@ impl HessianPullback {
                         ops.push(HessOp {
                             entry,
                             k: k as u32,
-                            a: chain.unit_slot(a),
-                            b: chain.unit_slot(b),
+                            a,
+                            b,
                             coef,
                         });
                     }
@@ -407,7 +398,7 @@ impl HessianPullback {
     /// Assembles the lower triangle from the components' weighted Hessians `h[c]`.
     pub fn assemble(&self, chain: &Chain, h: &[Vec<f64>], out: &mut [f64]) {
         out.fill(0.0);
-        let values = chain.values_with_unit();
+        let values = chain.values();
         let mut start = 0;
         for &(c, end) in &self.runs {
             let hc = &h[c];

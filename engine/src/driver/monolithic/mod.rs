@@ -25,7 +25,7 @@ use crate::error::EvalError;
 use crate::model::Model;
 use crate::nlp::{Duals, Nlp, NlpScaling};
 use crate::spec::{ExplicitOutputs, MonolithicStart};
-use chain::{Chain, Dep, HessianPullback, UNIT};
+use chain::{Chain, Dep, HessianPullback};
 use serde_json::json;
 use std::collections::HashMap;
 
@@ -33,7 +33,7 @@ use std::collections::HashMap;
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Term {
     entry: usize,
-    /// Chain value index, or `UNIT` for a constant.
+    /// Chain value index (`Chain::unit` for a constant 1).
     at: u32,
     scale: f64,
 }
@@ -215,7 +215,7 @@ impl<'a> MonolithicProblem<'a> {
         let mut jac = Sparse::default();
         for (i, k) in kept.iter().enumerate() {
             let sign = if k.explicit {
-                jac.add(i, var_of[k.global].expect("kept"), UNIT, 1.0);
+                jac.add(i, var_of[k.global].expect("kept"), chain.unit(), 1.0);
                 -1.0
             } else {
                 1.0
