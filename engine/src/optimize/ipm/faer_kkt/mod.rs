@@ -77,6 +77,7 @@ use std::time::Instant;
 
 mod ordering;
 mod permuted;
+mod supernodal_solve;
 #[cfg(test)]
 mod tests;
 
@@ -147,6 +148,9 @@ pub struct FaerLdltOptions {
     /// as a probe. 0 keeps IPOPT's behaviour (every unperturbed trial factored). See
     /// [`UnperturbedTrials`].
     pub skip_unperturbed_trials: usize,
+    /// LBLᵀ: solve with faer's own kernels instead of `supernodal_solve`'s loops (the same
+    /// arithmetic, summed in another order; kept for comparison).
+    pub faer_solve: bool,
     /// Print one line per factorization to stderr.
     pub verbose: bool,
 }
@@ -166,6 +170,7 @@ impl Default for FaerLdltOptions {
             pivoting: true,
             singular_pivot: 1e-20,
             skip_unperturbed_trials: 0,
+            faer_solve: false,
             verbose: false,
         }
     }
@@ -254,6 +259,9 @@ pub struct FaerLdlt {
     subdiag: Vec<f64>,
     pivot_fwd: Vec<usize>,
     pivot_inv: Vec<usize>,
+    /// Each supernode's rows below its block in the pivoted order, for the solves
+    /// (`supernodal_solve::pivoted_rows_below`).
+    below_rows: Vec<usize>,
     mem: Option<MemBuffer>,
     signs: Vec<i8>,
     n_neg_structural: usize,
@@ -341,6 +349,7 @@ impl FaerLdlt {
             subdiag: Vec::new(),
             pivot_fwd: Vec::new(),
             pivot_inv: Vec::new(),
+            below_rows: Vec::new(),
             mem: None,
             signs: Vec::new(),
             n_neg_structural: 0,
@@ -738,6 +747,7 @@ impl FaerLdlt {
             self.bump(|s| s.singular += 1);
             return ESymSolverStatus::Singular;
         }
+        supernodal_solve::pivoted_rows_below(symbolic, &self.pivot_inv, &mut self.below_rows);
         if self.opts.verbose {
             eprintln!(
                 "[faerkkt] lblt n={n} expected_neg={n_neg} neg={neg} check={check_neg_evals} t={:.3}ms",
@@ -867,6 +877,25 @@ impl FaerLdlt {
         let (Some(symbolic), Some(mem)) = (self.symbolic.as_ref(), self.mem.as_mut()) else {
             return false;
         };
+        if self.opts.pivoting && !self.opts.faer_solve {
+            // into the pivoted order and back: entry i is the matrix's row fwd[pivot_fwd[i]]
+            let w = &mut self.work_perm;
+            for (wi, &p) in w.iter_mut().zip(&self.pivot_fwd) {
+                *wi = x[self.fwd[p]];
+            }
+            let solved = supernodal_solve::solve_in_place(
+                symbolic,
+                &self.l_values,
+                &self.subdiag,
+                &self.below_rows,
+                w,
+            )
+            .is_some();
+            for (&wi, &p) in w.iter().zip(&self.pivot_fwd) {
+                x[self.fwd[p]] = wi;
+            }
+            return solved;
+        }
         // into the factorization's order and back (the analysis holds no permutation)
         let w = &mut self.work_perm;
         for (wk, &i) in w.iter_mut().zip(&self.fwd) {

@@ -2,6 +2,7 @@
 
 use super::{FactorKind, FaerLdlt, FaerLdltOptions, OrderingKind};
 use crate::test_random::Lcg;
+use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
 use faer::{Mat, Side};
 use pounce_linsol::{ESymSolverStatus, SparseSymLinearSolverInterface, TSymLinearSolver};
 
@@ -418,4 +419,97 @@ fn all_finite_finds_any_infinite_or_nan_value() {
             v[at] = keep;
         }
     }
+}
+
+/// A KKT matrix with a collocation's chain structure: `blocks` groups of three variables with
+/// an indefinite Hessian block each (coupled to the next group by one entry) and two
+/// constraints a group on it and the next one, so the factor has many small supernodes,
+/// rows below them, and 2×2 pivots.
+fn chain_kkt(blocks: usize, seed: u64) -> (Mat<f64>, usize) {
+    let mut r = Lcg(seed);
+    let (nx, nc) = (3 * blocks, 2 * blocks);
+    let mut a = Mat::<f64>::zeros(nx + nc, nx + nc);
+    for k in 0..blocks {
+        for i in 0..3 {
+            for j in 0..=i {
+                let v = r.next() + if i == j { 0.3 } else { 0.0 };
+                a[(3 * k + i, 3 * k + j)] = v;
+                a[(3 * k + j, 3 * k + i)] = v;
+            }
+        }
+        if k + 1 < blocks {
+            let v = r.next();
+            a[(3 * k + 2, 3 * k + 3)] = v;
+            a[(3 * k + 3, 3 * k + 2)] = v;
+        }
+        for c in 0..2 {
+            let row = nx + 2 * k + c;
+            let cols = (3 * k..(3 * k + 5).min(nx)).collect::<Vec<_>>();
+            for (q, &j) in cols.iter().enumerate() {
+                let v = if q == c {
+                    2.0 + r.next().abs()
+                } else {
+                    0.5 * r.next()
+                };
+                a[(row, j)] = v;
+                a[(j, row)] = v;
+            }
+        }
+    }
+    (a, nc)
+}
+
+/// The LBLᵀ solve as plain loops (`supernodal_solve`) against faer's own solve with the same
+/// factor, without refinement, on chain-structured indefinite KKT matrices: the same solution
+/// to rounding, and the true one once refined.
+#[test]
+fn the_loop_solve_matches_faers_on_chain_kkt_matrices() {
+    let mut pivots_2x2 = 0;
+    for seed in 1..8 {
+        let (a, m) = chain_kkt(80, seed);
+        let n = a.nrows();
+        let neg = dense_inertia_neg(&a) as i32;
+        let x_true: Vec<f64> = (0..n).map(|i| (i as f64 * 0.23).sin() + 0.5).collect();
+        let b = matvec(&a, &x_true);
+        let raw = |faer_solve: bool| {
+            let o = FaerLdltOptions {
+                faer_solve,
+                max_refine: 0,
+                accept_tol: f64::INFINITY,
+                ..Default::default()
+            };
+            let (ia, ja, v) = to_csr_upper(&a);
+            let mut s = FaerLdlt::new(o);
+            s.initialize_structure(n as i32, ja.len() as i32, &ia, &ja);
+            s.values_array_mut().copy_from_slice(&v);
+            let mut x = b.clone();
+            // the inertia is the matrix's, checked below; the pairing keeps the structural split
+            let st = s.multi_solve(true, &ia, &ja, 1, &mut x, false, m as i32);
+            assert_eq!(st, ESymSolverStatus::Success, "seed {seed}");
+            assert_eq!(s.number_of_neg_evals(), neg, "seed {seed}");
+            let two_by_two = s.subdiag.iter().filter(|&&d| d != 0.0).count();
+            let supernodes = match s.symbolic.as_ref().map(|f| f.raw()) {
+                Some(SymbolicCholeskyRaw::Supernodal(sn)) => sn.n_supernodes(),
+                _ => 0,
+            };
+            (x, two_by_two, supernodes)
+        };
+        let (ours, two_by_two, supernodes) = raw(false);
+        let (theirs, _, _) = raw(true);
+        pivots_2x2 += two_by_two;
+        assert!(supernodes >= 10, "seed {seed}: {supernodes} supernodes");
+        let err = rel_err(&ours, &theirs);
+        // measured 2e-15 to 3e-13
+        assert!(err < 1e-11, "seed {seed}: {err} (m = {m})");
+        let o = FaerLdltOptions::default();
+        let (ia, ja, v) = to_csr_upper(&a);
+        let mut s = FaerLdlt::new(o);
+        s.initialize_structure(n as i32, ja.len() as i32, &ia, &ja);
+        s.values_array_mut().copy_from_slice(&v);
+        let mut refined = b.clone();
+        let st = s.multi_solve(true, &ia, &ja, 1, &mut refined, false, m as i32);
+        assert_eq!(st, ESymSolverStatus::Success);
+        assert!(rel_err(&refined, &x_true) < 1e-9, "seed {seed}");
+    }
+    assert!(pivots_2x2 > 0, "no 2×2 pivot was tested");
 }
