@@ -8,7 +8,7 @@
 //! behind pounce's interface. faer does the symbolic and numeric factorization; this module is
 //! the adapter: the matrix layout, an ordering that pairs each multiplier row with a variable
 //! (`ordering`), the matrix kept in that order between factorizations (`permuted`), the
-//! inertia count, and refinement.
+//! inertia count, the solves with the LBLᵀ factor (`supernodal_solve`), and refinement.
 //!
 //! Two factorizations:
 //! - **LBLᵀ** (`pivoting`, the default): faer's supernodal factorization with Bunch–Kaufman
