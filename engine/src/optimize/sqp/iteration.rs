@@ -334,6 +334,18 @@ impl State {
                 return Attempt::Done(StepOutcome::Finished(Status::Converged, record, why));
             }
         }
+        let acceptable = self.current.max_violation <= ctol
+            && optimality <= settings.acceptable_tolerance * scale;
+        self.acceptable = if acceptable { self.acceptable + 1 } else { 0 };
+        if settings.acceptable_iterations > 0 && self.acceptable >= settings.acceptable_iterations {
+            let why = format!(
+                "converged to the acceptable level: optimality within {:.1e} (relative) and \
+                 feasible for {} iterations in a row, {optimality:.3e} at the last, max \
+                 violation {:.3e}",
+                settings.acceptable_tolerance, self.acceptable, self.current.max_violation
+            );
+            return Attempt::Done(StepOutcome::Finished(Status::Converged, record, why));
+        }
         Attempt::Done(StepOutcome::Continue(record))
     }
 }

@@ -58,6 +58,8 @@ struct State {
     iteration: usize,
     /// Consecutive iterations whose accepted step was cut to a small fraction of the QP's.
     short_steps: usize,
+    /// Consecutive iterations ending feasible within the acceptable optimality.
+    acceptable: usize,
 }
 
 impl Sqp {
@@ -126,6 +128,7 @@ impl Optimizer for Sqp {
             lambda,
             iteration: 0,
             short_steps: 0,
+            acceptable: 0,
             current,
             derivatives,
             problem,

@@ -12,6 +12,13 @@ pub struct SqpSettings {
     pub tolerance: f64,
     /// Largest acceptable constraint violation, absolute, on the unscaled constraints.
     pub constraint_tolerance: f64,
+    /// IPOPT's "acceptable level": a feasible iterate whose optimality is within this
+    /// tolerance (relative, as `tolerance`) for `acceptable_iterations` iterations in a row
+    /// ends the run as converged, when round-off keeps the multipliers from reaching
+    /// `tolerance` and the steps have shrunk to nothing.
+    pub acceptable_tolerance: f64,
+    /// Iterations in a row at the acceptable level that end the run (0: never; IPOPT's 15).
+    pub acceptable_iterations: usize,
     /// Backtracks allowed in one line search before the optimizer gives up.
     pub max_line_search: usize,
     /// Sufficient-decrease (Armijo) constant of the line search, in (0, 1).
@@ -51,6 +58,8 @@ impl Default for SqpSettings {
             max_iterations: 100,
             tolerance: 1e-8,
             constraint_tolerance: 1e-8,
+            acceptable_tolerance: 1e-6,
+            acceptable_iterations: 15,
             max_line_search: 20,
             armijo: 1e-4,
             bfgs_damping: 0.2,
@@ -66,6 +75,7 @@ impl SqpSettings {
     pub fn validate(&self) -> Result<(), String> {
         positive("tolerance", self.tolerance)?;
         positive("constraint_tolerance", self.constraint_tolerance)?;
+        positive("acceptable_tolerance", self.acceptable_tolerance)?;
         if self.max_line_search == 0 {
             return Err("max_line_search must be at least 1, found 0".into());
         }

@@ -261,3 +261,27 @@ fn mismatched_problems_fail_to_start_without_panicking() {
         crate::optimize::StepOutcome::Finished(Status::Failed, _, _)
     ));
 }
+
+/// A tolerance no iterate can meet stands for multipliers that round-off keeps above it: the
+/// run then ends at IPOPT's acceptable level, converged, after `acceptable_iterations`
+/// feasible iterations within `acceptable_tolerance`, and runs to its limit when that is off.
+#[test]
+fn an_unreachable_tolerance_ends_at_the_acceptable_level() {
+    let settings = SqpSettings {
+        tolerance: 1e-300,
+        max_iterations: 200,
+        ..SqpSettings::default()
+    };
+    let mut sqp = Sqp::new(settings.clone());
+    let r = run(&mut sqp, &mut Hs071::default(), &mut SilentObserver);
+    assert_eq!(r.status, Status::Converged, "{}", r.message);
+    assert!(r.message.contains("acceptable level"), "{}", r.message);
+    assert!(r.iterations < 60, "{} iterations", r.iterations);
+    assert!((r.point.objective - 17.0140173).abs() < 1e-5);
+    let mut off = Sqp::new(SqpSettings {
+        acceptable_iterations: 0,
+        ..settings
+    });
+    let r = run(&mut off, &mut Hs071::default(), &mut SilentObserver);
+    assert_ne!(r.status, Status::Converged, "{}", r.message);
+}
