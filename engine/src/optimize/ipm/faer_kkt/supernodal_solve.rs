@@ -55,7 +55,7 @@ pub(super) fn solve_in_place(
     // forward: L y = b, column by column
     for s in 0..count {
         let start = sn.supernode_begin()[s];
-        let pattern = &below[cpr[s]..cpr[s + 1]];
+        let pattern = &below[cpr[s]..][..sn.supernode(s).pattern().len()];
         let size = ends[s] - start;
         let rows = size + pattern.len();
         let block = &l_values[cpv[s]..cpv[s + 1]];
@@ -77,7 +77,7 @@ pub(super) fn solve_in_place(
     for s in 0..count {
         let start = sn.supernode_begin()[s];
         let size = ends[s] - start;
-        let rows = size + (cpr[s + 1] - cpr[s]);
+        let rows = size + sn.supernode(s).pattern().len();
         let block = &l_values[cpv[s]..cpv[s + 1]];
         let mut k = 0;
         while k < size {
@@ -102,7 +102,7 @@ pub(super) fn solve_in_place(
     // backward: Lᵀ x = z, one dot product per column
     for s in (0..count).rev() {
         let start = sn.supernode_begin()[s];
-        let pattern = &below[cpr[s]..cpr[s + 1]];
+        let pattern = &below[cpr[s]..][..sn.supernode(s).pattern().len()];
         let size = ends[s] - start;
         let rows = size + pattern.len();
         let block = &l_values[cpv[s]..cpv[s + 1]];
