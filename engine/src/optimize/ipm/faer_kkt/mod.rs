@@ -262,6 +262,8 @@ pub struct FaerLdlt {
     /// Each supernode's rows below its block in the pivoted order, for the solves
     /// (`supernodal_solve::pivoted_rows_below`).
     below_rows: Vec<usize>,
+    /// The matrix's row at each position of the pivoted order, `fwd[pivot_fwd[i]]`.
+    matrix_row: Vec<usize>,
     mem: Option<MemBuffer>,
     signs: Vec<i8>,
     n_neg_structural: usize,
@@ -350,6 +352,7 @@ impl FaerLdlt {
             pivot_fwd: Vec::new(),
             pivot_inv: Vec::new(),
             below_rows: Vec::new(),
+            matrix_row: Vec::new(),
             mem: None,
             signs: Vec::new(),
             n_neg_structural: 0,
@@ -747,14 +750,21 @@ impl FaerLdlt {
             self.bump(|s| s.singular += 1);
             return ESymSolverStatus::Singular;
         }
-        supernodal_solve::pivoted_rows_below(symbolic, &self.pivot_inv, &mut self.below_rows);
         if self.opts.verbose {
             eprintln!(
                 "[faerkkt] lblt n={n} expected_neg={n_neg} neg={neg} check={check_neg_evals} t={:.3}ms",
                 elapsed * 1e3
             );
         }
-        self.verdict(neg, check_neg_evals, n_neg)
+        let status = self.verdict(neg, check_neg_evals, n_neg);
+        if status == ESymSolverStatus::Success && !self.opts.faer_solve {
+            // only a factor that is kept is solved with: the wrong inertias skip this
+            supernodal_solve::pivoted_rows_below(symbolic, &self.pivot_inv, &mut self.below_rows);
+            self.matrix_row.clear();
+            self.matrix_row
+                .extend(self.pivot_fwd.iter().map(|&p| self.fwd[p]));
+        }
+        status
     }
 
     /// Symbolic analysis (ordering + structure of L) for the stored pattern.
@@ -878,10 +888,10 @@ impl FaerLdlt {
             return false;
         };
         if self.opts.pivoting && !self.opts.faer_solve {
-            // into the pivoted order and back: entry i is the matrix's row fwd[pivot_fwd[i]]
+            // into the pivoted order and back
             let w = &mut self.work_perm;
-            for (wi, &p) in w.iter_mut().zip(&self.pivot_fwd) {
-                *wi = x[self.fwd[p]];
+            for (wi, &r) in w.iter_mut().zip(&self.matrix_row) {
+                *wi = x[r];
             }
             let solved = supernodal_solve::solve_in_place(
                 symbolic,
@@ -891,8 +901,8 @@ impl FaerLdlt {
                 w,
             )
             .is_some();
-            for (&wi, &p) in w.iter().zip(&self.pivot_fwd) {
-                x[self.fwd[p]] = wi;
+            for (&wi, &r) in w.iter().zip(&self.matrix_row) {
+                x[r] = wi;
             }
             return solved;
         }
