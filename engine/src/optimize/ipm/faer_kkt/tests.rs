@@ -57,13 +57,15 @@ fn matvec(a: &Mat<f64>, x: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// Factor + solve through the trait, return (status, neg, solution).
-fn solve(
+/// Factor + solve through the trait, the inertia checked against `n_neg` when `check`; returns
+/// the status, the backend and the solution.
+fn factor_and_solve(
     a: &Mat<f64>,
     b: &[f64],
     n_neg: i32,
+    check: bool,
     opts: FaerLdltOptions,
-) -> (ESymSolverStatus, i32, Vec<f64>) {
+) -> (ESymSolverStatus, FaerLdlt, Vec<f64>) {
     let (ia, ja, v) = to_csr_upper(a);
     let mut s = FaerLdlt::new(opts);
     assert_eq!(
@@ -72,7 +74,18 @@ fn solve(
     );
     s.values_array_mut().copy_from_slice(&v);
     let mut x = b.to_vec();
-    let st = s.multi_solve(true, &ia, &ja, 1, &mut x, true, n_neg);
+    let st = s.multi_solve(true, &ia, &ja, 1, &mut x, check, n_neg);
+    (st, s, x)
+}
+
+/// Factor + solve through the trait, return (status, neg, solution).
+fn solve(
+    a: &Mat<f64>,
+    b: &[f64],
+    n_neg: i32,
+    opts: FaerLdltOptions,
+) -> (ESymSolverStatus, i32, Vec<f64>) {
+    let (st, s, x) = factor_and_solve(a, b, n_neg, true, opts);
     (st, s.number_of_neg_evals(), x)
 }
 
@@ -478,13 +491,8 @@ fn the_loop_solve_matches_faers_on_chain_kkt_matrices() {
                 accept_tol: f64::INFINITY,
                 ..Default::default()
             };
-            let (ia, ja, v) = to_csr_upper(&a);
-            let mut s = FaerLdlt::new(o);
-            s.initialize_structure(n as i32, ja.len() as i32, &ia, &ja);
-            s.values_array_mut().copy_from_slice(&v);
-            let mut x = b.clone();
             // the inertia is the matrix's, checked below; the pairing keeps the structural split
-            let st = s.multi_solve(true, &ia, &ja, 1, &mut x, false, m as i32);
+            let (st, s, x) = factor_and_solve(&a, &b, m as i32, false, o);
             assert_eq!(st, ESymSolverStatus::Success, "seed {seed}");
             assert_eq!(s.number_of_neg_evals(), neg, "seed {seed}");
             let two_by_two = s.subdiag.iter().filter(|&&d| d != 0.0).count();
@@ -501,13 +509,8 @@ fn the_loop_solve_matches_faers_on_chain_kkt_matrices() {
         let err = rel_err(&ours, &theirs);
         // measured 2e-15 to 3e-13
         assert!(err < 1e-11, "seed {seed}: {err} (m = {m})");
-        let o = FaerLdltOptions::default();
-        let (ia, ja, v) = to_csr_upper(&a);
-        let mut s = FaerLdlt::new(o);
-        s.initialize_structure(n as i32, ja.len() as i32, &ia, &ja);
-        s.values_array_mut().copy_from_slice(&v);
-        let mut refined = b.clone();
-        let st = s.multi_solve(true, &ia, &ja, 1, &mut refined, false, m as i32);
+        let (st, _, refined) =
+            factor_and_solve(&a, &b, m as i32, false, FaerLdltOptions::default());
         assert_eq!(st, ESymSolverStatus::Success);
         assert!(rel_err(&refined, &x_true) < 1e-9, "seed {seed}");
     }
