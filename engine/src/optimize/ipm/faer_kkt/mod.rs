@@ -5,14 +5,18 @@
 //! Why written here: pounce's own backend (FERAL) is a general pivoting multifrontal solver and,
 //! with its per-factorization scaling and stability diagnostics, takes 1.5× as long on the
 //! SRHALE horizon (same iterations), and no crate offers an inertia-revealing sparse solver
-//! behind pounce's interface. faer does the symbolic and numeric factorization; this module is
-//! the adapter: the matrix layout, an ordering that pairs each multiplier row with a variable
-//! (`ordering`), the matrix kept in that order between factorizations (`permuted`), the
-//! inertia count, the solves with the LBLᵀ factor (`supernodal_solve`), and refinement.
+//! behind pounce's interface. faer does the symbolic analysis (and the unpivoted numeric
+//! factorization); this module is the adapter: the matrix layout, an ordering that pairs each
+//! multiplier row with a variable (`ordering`), the matrix kept in that order between
+//! factorizations (`permuted`), the LBLᵀ factorization on faer's analysis and in its layout
+//! (`supernodal_factor`), the inertia count, the solves with that factor
+//! (`supernodal_solve`), and refinement.
 //!
 //! Two factorizations:
-//! - **LBLᵀ** (`pivoting`, the default): faer's supernodal factorization with Bunch–Kaufman
-//!   pivoting inside each supernode. `P A Pᵀ = L B Lᵀ` is a congruence whatever pivots are
+//! - **LBLᵀ** (`pivoting`, the default): a supernodal factorization with Bunch–Kaufman
+//!   pivoting inside each supernode, faer's pivot rule (`supernodal_factor`; faer's own
+//!   `factorize_numeric_intranode_lblt` behind `faer_factor`, 1.5× as long on the SRHALE
+//!   reference horizon for the same pivots). `P A Pᵀ = L B Lᵀ` is a congruence whatever pivots are
 //!   taken, so the inertia of the 1×1 and 2×2 blocks of `B` is the matrix's own (Sylvester's
 //!   law). Pivots are not delayed across supernodes, so a poor pivot shows as a large backward
 //!   error, which the refinement and the `Singular` verdict below catch; the optimizer then
@@ -24,8 +28,9 @@
 //! Measured on the SRHALE reference horizon (3,902 rows, 22,557 nonzeros in the lower
 //! triangle): 110,312 in L, 1,470 a collocation step where one step's dense block would be
 //! 1,352, so the ordering leaves little fill to win. 130 factorizations for 83 iterations (45
-//! repeated after a wrong inertia), about 1.9 ms each, and 195 solves: together about half of
-//! the solve's time, which the solve reports in `metrics.linear_solver` (counted here, in
+//! repeated after a wrong inertia), about 1.9 ms each on faer's kernels and 1.0 ms on
+//! `supernodal_factor`'s loops (beside another run, 2026-12-14), and 195 solves: together about
+//! half of the solve's time, which the solve reports in `metrics.linear_solver` (counted here, in
 //! [`FaerLdltStats`], and summed over every backend pounce builds).
 
 //! # Data layout
@@ -77,6 +82,7 @@ use std::time::Instant;
 
 mod ordering;
 mod permuted;
+mod supernodal_factor;
 mod supernodal_solve;
 #[cfg(test)]
 mod tests;
@@ -151,6 +157,9 @@ pub struct FaerLdltOptions {
     /// LBLᵀ: solve with faer's own kernels instead of `supernodal_solve`'s loops (the same
     /// arithmetic, summed in another order; kept for comparison).
     pub faer_solve: bool,
+    /// LBLᵀ: factor with faer's own kernels instead of `supernodal_factor`'s loops (the same
+    /// pivot rule and layout, summed in another order; kept for comparison).
+    pub faer_factor: bool,
     /// Print one line per factorization to stderr.
     pub verbose: bool,
 }
@@ -171,6 +180,7 @@ impl Default for FaerLdltOptions {
             singular_pivot: 1e-20,
             skip_unperturbed_trials: 0,
             faer_solve: false,
+            faer_factor: false,
             verbose: false,
         }
     }
@@ -264,6 +274,8 @@ pub struct FaerLdlt {
     below_rows: Vec<usize>,
     /// The matrix's row at each position of the pivoted order, `fwd[pivot_fwd[i]]`.
     matrix_row: Vec<usize>,
+    /// The LBLᵀ factorization's schedule over the analysis and its work space.
+    lblt: Option<supernodal_factor::SupernodalLblt>,
     mem: Option<MemBuffer>,
     signs: Vec<i8>,
     n_neg_structural: usize,
@@ -353,6 +365,7 @@ impl FaerLdlt {
             pivot_inv: Vec::new(),
             below_rows: Vec::new(),
             matrix_row: Vec::new(),
+            lblt: None,
             mem: None,
             signs: Vec::new(),
             n_neg_structural: 0,
@@ -678,7 +691,13 @@ impl FaerLdlt {
         let (col_ptr, row_idx, values) = (&pm.col_ptr, &pm.row_idx, &pm.values);
         let (l_values, subdiag) = (&mut self.l_values, &mut self.subdiag);
         let (fwd, inv) = (&mut self.pivot_fwd, &mut self.pivot_inv);
+        let loops = self.lblt.as_mut().filter(|_| !self.opts.faer_factor);
         let res = catch_unwind(AssertUnwindSafe(|| {
+            if let Some(lblt) = loops {
+                return lblt.factor(
+                    symbolic, col_ptr, row_idx, values, l_values, subdiag, fwd, inv,
+                );
+            }
             let a = SparseColMatRef::new(
                 SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx),
                 values,
@@ -694,13 +713,14 @@ impl FaerLdlt {
                 MemStack::new(mem),
                 Default::default(),
             );
+            Some(())
         }));
         let elapsed = t0.elapsed().as_secs_f64();
         self.bump(|s| {
             s.factorizations += 1;
             s.factor_secs += elapsed;
         });
-        if res.is_err() {
+        if !matches!(res, Ok(Some(()))) {
             self.bump(|s| s.fatal += 1);
             return ESymSolverStatus::FatalError;
         }
@@ -837,6 +857,11 @@ impl FaerLdlt {
         };
         self.fwd = fwd;
         self.permuted = permuted;
+        self.lblt = if self.opts.pivoting {
+            supernodal_factor::SupernodalLblt::new(&symbolic)
+        } else {
+            None
+        };
         self.l_values = vec![0.0; symbolic.len_val()];
         self.subdiag = vec![0.0; n];
         self.pivot_fwd = vec![0; n];

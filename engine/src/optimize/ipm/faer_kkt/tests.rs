@@ -516,3 +516,61 @@ fn the_loop_solve_matches_faers_on_chain_kkt_matrices() {
     }
     assert!(pivots_2x2 > 0, "no 2×2 pivot was tested");
 }
+
+/// The LBLᵀ factorization as plain loops (`supernodal_factor`) against faer's on the same
+/// analysis: the same pivots and 2×2 blocks, the same factor to rounding, and the same inertia,
+/// on chain-structured indefinite KKT matrices and on random ones with a dense Hessian block.
+#[test]
+fn the_loop_factorization_matches_faers() {
+    let mut cases: Vec<(Mat<f64>, usize)> = (1..8).map(|seed| chain_kkt(60, seed)).collect();
+    for seed in 0..6 {
+        let (n, m) = (12 + 3 * seed as usize, 5 + seed as usize);
+        cases.push((random_kkt(n, m, 40 + seed, -0.5), m));
+    }
+    let (mut pivots_2x2, mut supernodes_wide) = (0, 0);
+    for (case, (a, m)) in cases.iter().enumerate() {
+        let n = a.nrows();
+        let neg = dense_inertia_neg(a) as i32;
+        let x_true: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).cos() - 0.2).collect();
+        let b = matvec(a, &x_true);
+        let run = |faer_factor: bool| {
+            let o = FaerLdltOptions {
+                faer_factor,
+                max_refine: 0,
+                accept_tol: f64::INFINITY,
+                ..Default::default()
+            };
+            let (st, s, x) = factor_and_solve(a, &b, *m as i32, false, o);
+            assert_eq!(st, ESymSolverStatus::Success, "case {case}");
+            assert_eq!(s.number_of_neg_evals(), neg, "case {case}");
+            (s, x)
+        };
+        let (ours, x_ours) = run(false);
+        let (theirs, x_theirs) = run(true);
+        assert_eq!(ours.pivot_fwd, theirs.pivot_fwd, "case {case}: pivots");
+        for (p, q) in ours.subdiag.iter().zip(&theirs.subdiag) {
+            assert_eq!(*p == 0.0, *q == 0.0, "case {case}: pivot sizes");
+        }
+        pivots_2x2 += ours.subdiag.iter().filter(|&&d| d != 0.0).count();
+        if let Some(SymbolicCholeskyRaw::Supernodal(sn)) = ours.symbolic.as_ref().map(|f| f.raw()) {
+            let (b, e) = (sn.supernode_begin(), sn.supernode_end());
+            supernodes_wide += (0..sn.n_supernodes()).filter(|&s| e[s] - b[s] >= 3).count();
+        }
+        let scale = theirs.l_values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let diff = ours
+            .l_values
+            .iter()
+            .zip(&theirs.l_values)
+            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+        // measured 2e-18 to 2e-14 of the largest entry, the solutions 1e-16 to 5e-14 apart
+        assert!(
+            diff <= 1e-11 * scale,
+            "case {case}: L differs by {diff} (scale {scale})"
+        );
+        let err = rel_err(&x_ours, &x_theirs);
+        assert!(err < 1e-10, "case {case}: solutions {err} apart");
+        assert!(rel_err(&x_ours, &x_true) < 1e-7, "case {case}");
+    }
+    assert!(pivots_2x2 > 50, "{pivots_2x2} 2×2 pivots tested");
+    assert!(supernodes_wide > 0, "no supernode of three or more columns");
+}
