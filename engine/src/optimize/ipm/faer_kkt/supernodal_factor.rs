@@ -60,6 +60,8 @@ pub(super) struct SupernodalLblt {
     saved: Vec<f64>,
     /// the intranode pivoting of one supernode
     local_perm: Vec<usize>,
+    /// one target column's update before it is placed
+    sum: Vec<f64>,
 }
 
 impl SupernodalLblt {
@@ -129,6 +131,7 @@ impl SupernodalLblt {
             target_rows: vec![0; max_rows],
             saved: vec![0.0; 2 * max_cols],
             local_perm: vec![0; max_cols],
+            sum: vec![0.0; max_rows],
         })
     }
 
@@ -208,7 +211,7 @@ impl SupernodalLblt {
                 // a touched row inside the supernode is its own target column
                 for (jj, &c) in targets[..u.mid_end - u.first].iter().enumerate() {
                     let col = &mut block[c * rows..(c + 1) * rows];
-                    source.subtract(u.first, jj, &self.scaled, targets, col);
+                    source.subtract(u.first, jj, &self.scaled, targets, col, &mut self.sum);
                 }
             }
             let perm = &mut self.local_perm[..size];
@@ -238,7 +241,8 @@ struct Source<'a> {
 }
 
 impl Source<'_> {
-    /// `L_d B_d` for the `count` pattern rows from `first`, row-major into `out`.
+    /// `L_d B_d` for the `count` pattern rows from `first`, column-major into `out` (column `k`
+    /// at `out[k * count..]`).
     fn scale_rows(&self, first: usize, count: usize, out: &mut [f64]) {
         let m = self.size;
         let mut k = 0;
@@ -247,17 +251,18 @@ impl Source<'_> {
             let b = self.subdiag[k];
             if b == 0.0 {
                 let d = self.block[k * self.rows + k];
-                for (i, &l) in col.iter().enumerate() {
-                    out[i * m + k] = l * d;
+                for (o, &l) in out[k * count..(k + 1) * count].iter_mut().zip(col) {
+                    *o = l * d;
                 }
                 k += 1;
             } else {
                 let next = &self.block[(k + 1) * self.rows + m + first..][..count];
                 let a = self.block[k * self.rows + k];
                 let c = self.block[(k + 1) * self.rows + k + 1];
-                for (i, (&l0, &l1)) in col.iter().zip(next).enumerate() {
-                    out[i * m + k] = l0 * a + l1 * b;
-                    out[i * m + k + 1] = l1 * c + l0 * b;
+                let (o0, o1) = out[k * count..(k + 2) * count].split_at_mut(count);
+                for (((o0, o1), &l0), &l1) in o0.iter_mut().zip(o1).zip(col).zip(next) {
+                    *o0 = l0 * a + l1 * b;
+                    *o1 = l1 * c + l0 * b;
                 }
                 k += 2;
             }
@@ -265,7 +270,9 @@ impl Source<'_> {
     }
 
     /// Subtracts from one target column (`col`, the source's touched row `jj`) the products of
-    /// the touched rows from `jj` on with that row: `col[t_i] -= (L_d B_d)_i · L_d,jj`.
+    /// the touched rows from `jj` on with that row: `col[t_i] -= (L_d B_d)_i · L_d,jj`. The
+    /// products are summed over the source's columns into `sum` first, a pass down each column
+    /// of `scaled` that vectorizes, and then placed.
     fn subtract(
         &self,
         first: usize,
@@ -273,43 +280,44 @@ impl Source<'_> {
         scaled: &[f64],
         targets: &[usize],
         col: &mut [f64],
+        sum: &mut [f64],
     ) {
         let m = self.size;
+        let count = targets.len();
         let row = m + first + jj;
-        match m {
-            1 => {
-                let c0 = self.block[row];
-                for (i, &t) in targets.iter().enumerate().skip(jj) {
-                    col[t] -= scaled[i] * c0;
-                }
+        let sum = &mut sum[jj..count];
+        sum.fill(0.0);
+        let column = |k: usize| &scaled[k * count + jj..(k + 1) * count];
+        let coef = |k: usize| self.block[k * self.rows + row];
+        // four source columns a pass, so that each pass loads and stores `sum` once for four
+        // products
+        let mut k = 0;
+        while k + 4 <= m {
+            let (c0, c1, c2, c3) = (coef(k), coef(k + 1), coef(k + 2), coef(k + 3));
+            let w = column(k)
+                .iter()
+                .zip(column(k + 1))
+                .zip(column(k + 2).iter().zip(column(k + 3)));
+            for (s, ((&w0, &w1), (&w2, &w3))) in sum.iter_mut().zip(w) {
+                *s += (w0 * c0 + w1 * c1) + (w2 * c2 + w3 * c3);
             }
-            2 => {
-                let (c0, c1) = (self.block[row], self.block[self.rows + row]);
-                for (i, &t) in targets.iter().enumerate().skip(jj) {
-                    col[t] -= scaled[2 * i] * c0 + scaled[2 * i + 1] * c1;
-                }
+            k += 4;
+        }
+        if k + 2 <= m {
+            let (c0, c1) = (coef(k), coef(k + 1));
+            for (s, (&w0, &w1)) in sum.iter_mut().zip(column(k).iter().zip(column(k + 1))) {
+                *s += w0 * c0 + w1 * c1;
             }
-            3 => {
-                let c = [
-                    self.block[row],
-                    self.block[self.rows + row],
-                    self.block[2 * self.rows + row],
-                ];
-                for (i, &t) in targets.iter().enumerate().skip(jj) {
-                    let w = &scaled[3 * i..3 * i + 3];
-                    col[t] -= w[0] * c[0] + w[1] * c[1] + w[2] * c[2];
-                }
+            k += 2;
+        }
+        if k < m {
+            let c0 = coef(k);
+            for (s, &w0) in sum.iter_mut().zip(column(k)) {
+                *s += w0 * c0;
             }
-            _ => {
-                for (i, &t) in targets.iter().enumerate().skip(jj) {
-                    let w = &scaled[m * i..m * (i + 1)];
-                    let mut acc = 0.0;
-                    for (k, &wk) in w.iter().enumerate() {
-                        acc += wk * self.block[k * self.rows + row];
-                    }
-                    col[t] -= acc;
-                }
-            }
+        }
+        for (&t, &s) in targets[jj..].iter().zip(sum.iter()) {
+            col[t] -= s;
         }
     }
 }
