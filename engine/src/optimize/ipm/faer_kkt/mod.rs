@@ -296,6 +296,8 @@ pub struct FaerLdlt {
     work_best: Vec<f64>,
     /// a right-hand side in the factorization's order
     work_perm: Vec<f64>,
+    /// a supernode's rows below its block, gathered by the solve
+    work_gather: Vec<f64>,
     local: FaerLdltStats,
     /// Where the counters go when the backend is dropped (the optimizer's timing breakdown).
     sink: Option<Rc<RefCell<FaerLdltStats>>>,
@@ -383,6 +385,7 @@ impl FaerLdlt {
             work_r: Vec::new(),
             work_best: Vec::new(),
             work_perm: Vec::new(),
+            work_gather: Vec::new(),
             local: FaerLdltStats::default(),
             sink: None,
             trials: UnperturbedTrials::default(),
@@ -918,12 +921,14 @@ impl FaerLdlt {
             for (wi, &r) in w.iter_mut().zip(&self.matrix_row) {
                 *wi = x[r];
             }
+            self.work_gather.resize(n, 0.0);
             let solved = supernodal_solve::solve_in_place(
                 symbolic,
                 &self.l_values,
                 &self.subdiag,
                 &self.below_rows,
                 w,
+                &mut self.work_gather,
             )
             .is_some();
             for (&wi, &r) in w.iter().zip(&self.matrix_row) {

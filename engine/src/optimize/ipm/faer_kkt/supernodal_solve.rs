@@ -34,31 +34,39 @@ pub(super) fn pivoted_rows_below(
 
 /// Solves `L B Lᵀ x = b` in place, `x` holding `b` in the factor's pivoted order on entry
 /// (entry `i` is the matrix's row `pivot_fwd[i]`); `below` is [`pivoted_rows_below`]'s for
-/// this factor. `None` when the analysis is not supernodal or `below` is not its.
+/// this factor, and `gathered` work space of at least the matrix's size. `None` when the
+/// analysis is not supernodal or `below` is not its.
 pub(super) fn solve_in_place(
     symbolic: &SymbolicCholesky<usize>,
     l_values: &[f64],
     subdiag: &[f64],
     below: &[usize],
     x: &mut [f64],
+    gathered: &mut [f64],
 ) -> Option<()> {
     let SymbolicCholeskyRaw::Supernodal(sn) = symbolic.raw() else {
         return None;
     };
-    if below.len() != sn.row_idx().len() {
+    if below.len() != sn.row_idx().len() || gathered.len() < x.len() {
         return None;
     }
     let cpr = sn.col_ptr_for_row_idx();
     let cpv = sn.col_ptr_for_val();
     let ends = sn.supernode_end();
     let count = sn.n_supernodes();
-    // forward: L y = b, column by column
+    // forward: L y = b, column by column; a supernode's rows below are gathered once, updated
+    // by each of its columns in turn (the same products in the same order as in place), and
+    // put back
     for s in 0..count {
         let start = sn.supernode_begin()[s];
         let pattern = &below[cpr[s]..][..sn.supernode(s).pattern().len()];
         let size = ends[s] - start;
         let rows = size + pattern.len();
         let block = &l_values[cpv[s]..cpv[s + 1]];
+        let t = &mut gathered[..pattern.len()];
+        for (ti, &r) in t.iter_mut().zip(pattern) {
+            *ti = x[r];
+        }
         for j in 0..size {
             let col = &block[j * rows..(j + 1) * rows];
             let xj = x[start + j];
@@ -68,9 +76,12 @@ pub(super) fn solve_in_place(
             {
                 *xi -= l * xj;
             }
-            for (&r, &l) in pattern.iter().zip(&col[size..]) {
-                x[r] -= l * xj;
+            for (ti, &l) in t.iter_mut().zip(&col[size..]) {
+                *ti -= l * xj;
             }
+        }
+        for (&ti, &r) in t.iter().zip(pattern) {
+            x[r] = ti;
         }
     }
     // B z = y: 1×1 pivots and 2×2 blocks, with faer's formulas
@@ -106,19 +117,24 @@ pub(super) fn solve_in_place(
         let size = ends[s] - start;
         let rows = size + pattern.len();
         let block = &l_values[cpv[s]..cpv[s + 1]];
+        // the rows below are solved already: gathered once for every column's dot product
+        let t = &mut gathered[..pattern.len()];
+        for (ti, &r) in t.iter_mut().zip(pattern) {
+            *ti = x[r];
+        }
         for j in (0..size).rev() {
             let col = &block[j * rows..(j + 1) * rows];
             // four partial sums, so that the additions do not wait on each other
             let mut part = [0.0f64; 4];
-            let (rows4, rest) = pattern.split_at(pattern.len() / 4 * 4);
-            let (l4, lrest) = col[size..].split_at(rows4.len());
-            for (r, l) in rows4.chunks_exact(4).zip(l4.chunks_exact(4)) {
+            let (t4, trest) = t.split_at(t.len() / 4 * 4);
+            let (l4, lrest) = col[size..].split_at(t4.len());
+            for (v, l) in t4.chunks_exact(4).zip(l4.chunks_exact(4)) {
                 for q in 0..4 {
-                    part[q] += l[q] * x[r[q]];
+                    part[q] += l[q] * v[q];
                 }
             }
-            for (&r, &l) in rest.iter().zip(lrest) {
-                part[0] += l * x[r];
+            for (&v, &l) in trest.iter().zip(lrest) {
+                part[0] += l * v;
             }
             let below = (part[0] + part[1]) + (part[2] + part[3]);
             let mut inside = 0.0;
