@@ -705,6 +705,10 @@ impl FaerLdlt {
                 SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx),
                 values,
             );
+            // faer's dense LBLᵀ leaves a pivot's entry as it was when the pivot's row and
+            // column are zero in the rest of the diagonal block: a 2×2 block's off-diagonal
+            // from an earlier factorization would then survive there
+            subdiag.fill(0.0);
             symbolic.factorize_numeric_intranode_lblt(
                 l_values,
                 subdiag,

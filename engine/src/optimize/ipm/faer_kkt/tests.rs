@@ -574,3 +574,69 @@ fn the_loop_factorization_matches_faers() {
     assert!(pivots_2x2 > 50, "{pivots_2x2} 2×2 pivots tested");
     assert!(supernodes_wide > 0, "no supernode of three or more columns");
 }
+
+/// A pivot whose row and column are zero in the rest of its diagonal block leaves nothing to
+/// eliminate. Its entry of the 2×2 blocks' off-diagonals must still be cleared: here the same
+/// backend first factors a matrix with 2×2 pivots there, then one with such a pivot, and the
+/// second's inertia and solution must be its own, with faer's factorization and with the loops.
+#[test]
+fn a_pivot_with_nothing_to_eliminate_clears_the_last_factors_block() {
+    // zero diagonal, so that Bunch–Kaufman takes two 2×2 pivots
+    let first = Mat::from_fn(4, 4, |i, j| match (i.min(j), i.max(j)) {
+        _ if i == j => 0.0,
+        (0, 1) | (2, 3) => 1.0,
+        (0, 2) => 0.5,
+        (0, 3) => 0.2,
+        (1, 2) => 0.3,
+        _ => 0.4,
+    });
+    let mut second = first.clone();
+    second[(0, 0)] = 5.0;
+    for k in 1..4 {
+        second[(0, k)] = 0.0;
+        second[(k, 0)] = 0.0;
+    }
+    let (ia, ja, v1) = to_csr_upper(&first);
+    // the second matrix's values in the first's pattern, zeros kept
+    let mut v2 = Vec::new();
+    for i in 0..4 {
+        for p in ia[i] as usize..ia[i + 1] as usize {
+            v2.push(second[(i, ja[p] as usize)]);
+        }
+    }
+    let x_true = [1.0, -2.0, 0.5, 3.0];
+    let b = matvec(&second, &x_true);
+    for faer_factor in [false, true] {
+        let mut s = FaerLdlt::new(FaerLdltOptions {
+            faer_factor,
+            ..Default::default()
+        });
+        assert_eq!(
+            s.initialize_structure(4, ja.len() as i32, &ia, &ja),
+            ESymSolverStatus::Success
+        );
+        s.values_array_mut().copy_from_slice(&v1);
+        let mut x = vec![1.0; 4];
+        assert_eq!(
+            s.multi_solve(true, &ia, &ja, 1, &mut x, false, 0),
+            ESymSolverStatus::Success
+        );
+        assert!(
+            s.subdiag.iter().any(|&d| d != 0.0),
+            "the first has a 2×2 pivot"
+        );
+        s.values_array_mut().copy_from_slice(&v2);
+        let mut x = b.clone();
+        let st = s.multi_solve(true, &ia, &ja, 1, &mut x, false, 0);
+        assert_eq!(st, ESymSolverStatus::Success, "faer_factor {faer_factor}");
+        assert_eq!(
+            s.number_of_neg_evals() as usize,
+            dense_inertia_neg(&second),
+            "faer_factor {faer_factor}"
+        );
+        assert!(
+            rel_err(&x, &x_true) < 1e-12,
+            "faer_factor {faer_factor}: {x:?}"
+        );
+    }
+}
