@@ -15,8 +15,8 @@
 //! Two factorizations:
 //! - **LBLᵀ** (`pivoting`, the default): a supernodal factorization with Bunch–Kaufman
 //!   pivoting inside each supernode, faer's pivot rule (`supernodal_factor`; faer's own
-//!   `factorize_numeric_intranode_lblt` behind `faer_factor`, 1.5× as long on the SRHALE
-//!   reference horizon for the same pivots). `P A Pᵀ = L B Lᵀ` is a congruence whatever pivots are
+//!   `factorize_numeric_intranode_lblt` behind `faer_factor`, for the same pivots 1.9× as long
+//!   on the SRHALE reference horizon and 2.3× on the full model's horizons). `P A Pᵀ = L B Lᵀ` is a congruence whatever pivots are
 //!   taken, so the inertia of the 1×1 and 2×2 blocks of `B` is the matrix's own (Sylvester's
 //!   law). Pivots are not delayed across supernodes, so a poor pivot shows as a large backward
 //!   error, which the refinement and the `Singular` verdict below catch; the optimizer then
@@ -28,9 +28,9 @@
 //! Measured on the SRHALE reference horizon (3,902 rows, 22,557 nonzeros in the lower
 //! triangle): 110,312 in L, 1,470 a collocation step where one step's dense block would be
 //! 1,352, so the ordering leaves little fill to win. 130 factorizations for 83 iterations (45
-//! repeated after a wrong inertia), about 1.9 ms each on faer's kernels and 1.0 ms on
+//! repeated after a wrong inertia), about 1.6 ms each on faer's kernels and 0.84 ms on
 //! `supernodal_factor`'s loops (beside another run, 2026-12-14), and 195 solves: together about
-//! half of the solve's time, which the solve reports in `metrics.linear_solver` (counted here, in
+//! a third of the solve's time, which the solve reports in `metrics.linear_solver` (counted here, in
 //! [`FaerLdltStats`], and summed over every backend pounce builds).
 
 //! # Data layout

@@ -9,7 +9,7 @@
 //! solves (`supernodal_solve`). Here:
 //! - an update subtracts `L_d B_d L_dᵀ` from the supernode's columns directly, each row
 //!   placed through a map from the matrix's rows to the supernode's, with `L_d B_d` formed once
-//!   for the rows it touches;
+//!   for the rows it touches, and each target column summed four source columns a pass;
 //! - the supernode's whole panel (its diagonal block and the rows below) is eliminated column by
 //!   column, so each pivot's rank-one or rank-two update runs down one contiguous column.
 //!
@@ -23,6 +23,11 @@
 //! pivot), and the intranode pivoting as a forward and an inverse permutation. The rows below a
 //! supernode are numbered before their own supernode's pivoting, so the solves and the inertia
 //! count read this factor exactly as they read faer's.
+//!
+//! Measured on 2026-12-14: 0.84 ms a factorization on the SRHALE reference horizon against
+//! faer's 1.6 ms, and 0.97 ms against 2.25 ms on the full model's, for the same pivots (README,
+//! "The LBLᵀ factorization as loops"). Two variants were no faster and were not kept: `L_d B_d`
+//! kept from each supernode's elimination for all its updates, and the loops compiled for AVX2.
 //!
 //! Why written here: no crate offers a sparse symmetric-indefinite factorization with an exact
 //! inertia that is cheap on many tiny supernodes; faer's is kept (`FaerLdltOptions::faer_factor`)
