@@ -707,6 +707,7 @@ pub fn run(
     form: ExplicitOutputs,
     options: &RunOptions,
 ) -> Report {
+    let clock = std::time::Instant::now();
     let spec = problem.spec.optimizer.clone();
     let name = spec.name();
     // design variables at their starting values, then (optionally) one analysis
@@ -737,7 +738,12 @@ pub fn run(
     }
     let exact = nlp.hessian_structure().is_some();
     let (n, m) = (nlp.num_variables(), nlp.num_constraints());
+    // posing the NLP (the initial analysis, sparsity and colouring) against solving it: a
+    // comparison with another tool's solve call alone takes the second
+    let setup_time = clock.elapsed().as_secs_f64();
+    let clock = std::time::Instant::now();
     let result = super::solve::optimize(&spec, &mut nlp, options);
+    let optimizer_time = clock.elapsed().as_secs_f64();
     let _ = nlp.objective(&result.point.x);
     let consistency = nlp.max_residual().unwrap_or(f64::NAN);
     let (evals, jacs, hessians, nres, nsub) = (
@@ -774,6 +780,8 @@ pub fn run(
         "model_time_s": model_time,
         "jacobian_time_s": jac_time,
         "hessian_time_s": hess_time,
+        "setup_time_s": setup_time,
+        "optimizer_time_s": optimizer_time,
         "linear_solver": result.linear_solver,
         "start": start_note,
         "optimizer_history": result.history,
