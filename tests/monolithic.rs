@@ -25,6 +25,15 @@ fn sellar_monolithic_reaches_the_mdf_optimum_with_sqp_and_ipm() {
         );
         assert!(r.metrics["max_consistency_residual"].as_f64().unwrap() < 1e-6);
         assert_eq!(r.metrics["exact_hessian"], true);
+        // posing the NLP and solving it, each timed, within the driver's wall time
+        let time = |k: &str| r.metrics[k].as_f64().unwrap_or(f64::NAN);
+        let (setup, solve) = (time("setup_time_s"), time("optimizer_time_s"));
+        assert!(setup > 0.0 && solve > 0.0, "{opt}: {setup} s, {solve} s");
+        assert!(setup + solve <= r.wall_time_s, "{opt}: {setup} + {solve} s");
+        assert!(
+            solve >= r.metrics["hessian_time_s"].as_f64().unwrap(),
+            "{opt}: the Hessians are timed inside the solve"
+        );
     }
 }
 
