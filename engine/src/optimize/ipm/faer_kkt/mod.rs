@@ -16,12 +16,13 @@
 //! - **LBLᵀ** (`pivoting`, the default): a supernodal factorization with Bunch–Kaufman
 //!   pivoting inside each supernode, faer's pivot rule (`supernodal_factor`; faer's own
 //!   `factorize_numeric_intranode_lblt` behind `faer_factor`, for the same pivots 1.9× as long
-//!   on the SRHALE reference horizon and 2.3× on the full model's horizons). `P A Pᵀ = L B Lᵀ` is a congruence whatever pivots are
-//!   taken, so the inertia of the 1×1 and 2×2 blocks of `B` is the matrix's own (Sylvester's
-//!   law). Pivots are not delayed across supernodes, so a poor pivot shows as a large backward
-//!   error, which the refinement and the `Singular` verdict below catch; the optimizer then
-//!   re-runs the solve on FERAL. Measured: the 67 Hock–Schittkowski problems all converge
-//!   under `ipm` with it (62 in FERAL's iterations), and the SRHALE horizon takes the same 83.
+//!   on the SRHALE reference horizon and 2.3× on the full model's horizons).
+//!   `P A Pᵀ = L B Lᵀ` is a congruence whatever pivots are taken, so the inertia of the 1×1
+//!   and 2×2 blocks of `B` is the matrix's own (Sylvester's law). Pivots are not delayed
+//!   across supernodes, so a poor pivot shows as a large backward error, which the refinement
+//!   and the `Singular` verdict below catch; the optimizer then re-runs the solve on FERAL.
+//!   Measured: the 67 Hock–Schittkowski problems all converge under `ipm` with it (62 in
+//!   FERAL's iterations), and the SRHALE horizon takes the same 83.
 //! - **LDLᵀ** without pivoting, with faer's dynamic regularization (kept for diagnosis): faster
 //!   still, but its inertia is an estimate, described next.
 //!
@@ -30,8 +31,8 @@
 //! 1,352, so the ordering leaves little fill to win. 130 factorizations for 83 iterations (45
 //! repeated after a wrong inertia), about 1.6 ms each on faer's kernels and 0.84 ms on
 //! `supernodal_factor`'s loops (beside another run, 2026-12-14), and 195 solves: together about
-//! a third of the solve's time, which the solve reports in `metrics.linear_solver` (counted here, in
-//! [`FaerLdltStats`], and summed over every backend pounce builds).
+//! a third of the solve's time, which the solve reports in `metrics.linear_solver` (counted
+//! here, in [`FaerLdltStats`], and summed over every backend pounce builds).
 
 //! # Data layout
 //! pounce hands a CSR-0 *upper* triangle (`EMatrixFormat::CsrFormat0Offset`):
@@ -925,7 +926,6 @@ impl FaerLdlt {
             for (wi, &r) in w.iter_mut().zip(&self.matrix_row) {
                 *wi = x[r];
             }
-            self.work_gather.resize(n, 0.0);
             let solved = supernodal_solve::solve_in_place(
                 symbolic,
                 &self.l_values,
@@ -1109,6 +1109,7 @@ impl SparseSymLinearSolverInterface for FaerLdlt {
         self.work_r = vec![0.0; n];
         self.work_best = vec![0.0; n];
         self.work_perm = vec![0.0; n];
+        self.work_gather = vec![0.0; n];
         self.structure_ok = true;
         if n == 0 {
             return ESymSolverStatus::Success;

@@ -201,13 +201,14 @@ impl SupernodalLblt {
             for u in &self.updates[self.ptr[s]..self.ptr[s + 1]] {
                 let d = u.source;
                 let (d0, d1) = (begin[d], end[d]);
+                let source_pattern = sn.supernode(d).pattern();
                 let source = Source {
                     block: &done[cpv[d]..cpv[d + 1]],
                     size: d1 - d0,
-                    rows: d1 - d0 + sn.supernode(d).pattern().len(),
+                    rows: d1 - d0 + source_pattern.len(),
                     subdiag: &subdiag[d0..d1],
                 };
-                let touched = &sn.supernode(d).pattern()[u.first..];
+                let touched = &source_pattern[u.first..];
                 for (t, &r) in self.target_rows.iter_mut().zip(touched) {
                     *t = if r < s1 { r - s0 } else { self.local_row[r] };
                 }

@@ -78,6 +78,28 @@ fn factor_and_solve(
     (st, s, x)
 }
 
+/// Factor + solve once without refinement (the raw factor's solution), asserting success and
+/// that the inertia is `neg` (the matrix's own, from a dense factorization); `label` names the
+/// case in a failure. The pairing ordering keeps the structural split `n_neg`.
+fn unrefined(
+    a: &Mat<f64>,
+    b: &[f64],
+    n_neg: usize,
+    neg: i32,
+    opts: FaerLdltOptions,
+    label: &str,
+) -> (FaerLdlt, Vec<f64>) {
+    let o = FaerLdltOptions {
+        max_refine: 0,
+        accept_tol: f64::INFINITY,
+        ..opts
+    };
+    let (st, s, x) = factor_and_solve(a, b, n_neg as i32, false, o);
+    assert_eq!(st, ESymSolverStatus::Success, "{label}");
+    assert_eq!(s.number_of_neg_evals(), neg, "{label}");
+    (s, x)
+}
+
 /// Factor + solve through the trait, return (status, neg, solution).
 fn solve(
     a: &Mat<f64>,
@@ -487,14 +509,9 @@ fn the_loop_solve_matches_faers_on_chain_kkt_matrices() {
         let raw = |faer_solve: bool| {
             let o = FaerLdltOptions {
                 faer_solve,
-                max_refine: 0,
-                accept_tol: f64::INFINITY,
                 ..Default::default()
             };
-            // the inertia is the matrix's, checked below; the pairing keeps the structural split
-            let (st, s, x) = factor_and_solve(&a, &b, m as i32, false, o);
-            assert_eq!(st, ESymSolverStatus::Success, "seed {seed}");
-            assert_eq!(s.number_of_neg_evals(), neg, "seed {seed}");
+            let (s, x) = unrefined(&a, &b, m, neg, o, &format!("seed {seed}"));
             let two_by_two = s.subdiag.iter().filter(|&&d| d != 0.0).count();
             let supernodes = match s.symbolic.as_ref().map(|f| f.raw()) {
                 Some(SymbolicCholeskyRaw::Supernodal(sn)) => sn.n_supernodes(),
@@ -536,14 +553,9 @@ fn the_loop_factorization_matches_faers() {
         let run = |faer_factor: bool| {
             let o = FaerLdltOptions {
                 faer_factor,
-                max_refine: 0,
-                accept_tol: f64::INFINITY,
                 ..Default::default()
             };
-            let (st, s, x) = factor_and_solve(a, &b, *m as i32, false, o);
-            assert_eq!(st, ESymSolverStatus::Success, "case {case}");
-            assert_eq!(s.number_of_neg_evals(), neg, "case {case}");
-            (s, x)
+            unrefined(a, &b, *m, neg, o, &format!("case {case}"))
         };
         let (ours, x_ours) = run(false);
         let (theirs, x_theirs) = run(true);
