@@ -146,6 +146,8 @@ pub struct LinearSolverCounts {
     pub dimension: usize,
     /// Nonzeros of its factor L.
     pub factor_nonzeros: usize,
+    /// Threads its factorizations ran on: 2 when its elimination tree was split between two.
+    pub factor_threads: usize,
 }
 
 /// Error that stops an optimizer before it can take its first step.

@@ -261,6 +261,7 @@ impl Optimizer for Ipm {
             skipped_trials: s.skipped_trials,
             dimension: s.dim,
             factor_nonzeros: s.l_nnz,
+            factor_threads: s.factor_threads,
         })
     }
 
@@ -298,6 +299,10 @@ impl Ipm {
             let sink = Rc::clone(&self.kkt);
             let options = faer_kkt::FaerLdltOptions {
                 skip_unperturbed_trials: self.settings.skip_unperturbed_trials,
+                threads: self
+                    .settings
+                    .factor_threads
+                    .min(std::thread::available_parallelism().map_or(1, |n| n.get())),
                 ..Default::default()
             };
             app.set_linear_backend_factory(Box::new(move |_choice| {

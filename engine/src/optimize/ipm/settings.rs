@@ -53,6 +53,10 @@ pub struct IpmSettings {
     /// without factoring them (pounce then starts from its last Hessian perturbation, shrunk),
     /// and the next one is factored as a probe. 0 factors every trial, as IPOPT does.
     pub skip_unperturbed_trials: usize,
+    /// `linear_solver: faer` only: the threads each KKT factorization may use, at most the
+    /// machine's cores. With 2, independent subtrees of the elimination tree are factored at
+    /// the same time when that is estimated to pay, to the same bits as on one thread.
+    pub factor_threads: usize,
     /// The solver's own console output level (0 = silent; 5 = IPOPT's usual table).
     pub print_level: i32,
     /// Whether the caller should print the engine's iteration table.
@@ -72,6 +76,7 @@ impl Default for IpmSettings {
             mu_strategy: "monotone".into(),
             warm_start: false,
             skip_unperturbed_trials: 0,
+            factor_threads: 2,
             print_level: 0,
             print: true,
             options: IndexMap::new(),
@@ -89,6 +94,9 @@ impl IpmSettings {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("{name} must be positive and finite, found {v}"));
             }
+        }
+        if self.factor_threads == 0 {
+            return Err("factor_threads must be at least 1, found 0".into());
         }
         if self.max_iterations == 0 {
             return Err("max_iterations must be at least 1, found 0".into());

@@ -81,8 +81,10 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::rc::Rc;
 use std::time::Instant;
 
+mod helper;
 mod ordering;
 mod permuted;
+mod subtrees;
 mod supernodal_factor;
 mod supernodal_solve;
 #[cfg(test)]
@@ -161,6 +163,11 @@ pub struct FaerLdltOptions {
     /// LBLᵀ: factor with faer's own kernels instead of `supernodal_factor`'s loops (the same
     /// pivot rule and layout, summed in another order; kept for comparison).
     pub faer_factor: bool,
+    /// LBLᵀ by the loops: the threads a factorization may use. With 2 or more, independent
+    /// subtrees of the elimination tree are factored on two threads at once when that is
+    /// estimated to save time (`subtrees`), to the same bits as on one. The default is 2, or 1
+    /// on a machine with one core.
+    pub threads: usize,
     /// Print one line per factorization to stderr.
     pub verbose: bool,
 }
@@ -182,6 +189,7 @@ impl Default for FaerLdltOptions {
             skip_unperturbed_trials: 0,
             faer_solve: false,
             faer_factor: false,
+            threads: std::thread::available_parallelism().map_or(1, |n| n.get().min(2)),
             verbose: false,
         }
     }
@@ -211,6 +219,8 @@ pub struct FaerLdltStats {
     pub dim: usize,
     pub l_nnz: usize,
     pub a_nnz: usize,
+    /// threads the last analysis's factorizations run on
+    pub factor_threads: usize,
 }
 
 impl FaerLdltStats {
@@ -237,6 +247,7 @@ impl FaerLdltStats {
             self.dim = o.dim;
             self.l_nnz = o.l_nnz;
             self.a_nnz = o.a_nnz;
+            self.factor_threads = o.factor_threads;
         }
     }
 }
@@ -866,7 +877,7 @@ impl FaerLdlt {
         self.fwd = fwd;
         self.permuted = permuted;
         self.lblt = if self.opts.pivoting {
-            supernodal_factor::SupernodalLblt::new(&symbolic)
+            supernodal_factor::SupernodalLblt::new(&symbolic, self.opts.threads)
         } else {
             None
         };
@@ -876,6 +887,11 @@ impl FaerLdlt {
         self.pivot_inv = vec![0; n];
         let supernodal = matches!(symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_));
         let l_nnz = symbolic.len_val();
+        let two = self
+            .lblt
+            .as_ref()
+            .and_then(|l| l.estimated_parallel_ratio());
+        let threads = if two.is_some() { 2 } else { 1 };
         self.symbolic = Some(symbolic);
         self.mem = Some(mem);
         let el = t0.elapsed().as_secs_f64();
@@ -885,13 +901,15 @@ impl FaerLdlt {
             s.supernodal = supernodal;
             s.dim = n;
             s.l_nnz = l_nnz;
+            s.factor_threads = threads;
             s.a_nnz = nnz;
         });
         if self.opts.verbose {
             eprintln!(
-                "[faerkkt] symbolic n={n} nnz={nnz} supernodal={supernodal} L_len={l_nnz} t={:.3}ms structural_neg={}",
+                "[faerkkt] symbolic n={n} nnz={nnz} supernodal={supernodal} L_len={l_nnz} t={:.3}ms structural_neg={} two_threads={:?}",
                 el * 1e3,
-                self.n_neg_structural
+                self.n_neg_structural,
+                two
             );
         }
         ESymSolverStatus::Success

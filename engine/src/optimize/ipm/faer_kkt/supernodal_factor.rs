@@ -29,11 +29,24 @@
 //! "The LBLᵀ factorization as loops"). Two variants were no faster and were not kept: `L_d B_d`
 //! kept from each supernode's elimination for all its updates, and the loops compiled for AVX2.
 //!
+//! **Two threads.** When the analysis's elimination tree splits into two halves of about equal
+//! work (`subtrees`; the KKT ordering dissects a long horizon in its middle for this), one half
+//! is factored on a second thread (`helper`) while the caller factors the other, and the few
+//! supernodes above both come last. Each supernode is computed as on one thread, so the factor
+//! is the same to the bit. On the full SRHALE horizon this took the loops from 0.86–1.06 ms to
+//! 0.54–0.75 ms a factorization (2026-12-14).
+//!
 //! Why written here: no crate offers a sparse symmetric-indefinite factorization with an exact
 //! inertia that is cheap on many tiny supernodes; faer's is kept (`FaerLdltOptions::faer_factor`)
 //! as the reference the tests compare with.
 
+use std::ops::Range;
+
+use faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky;
 use faer::sparse::linalg::cholesky::{SymbolicCholesky, SymbolicCholeskyRaw};
+
+use super::helper::Helper;
+use super::subtrees::{self, Split};
 
 /// Bunch and Kaufman's α, which bounds the growth of a 1×1 pivot's update (`(1 + √17)/8`).
 const ALPHA: f64 = 0.640_388_203_202_208_4;
@@ -52,9 +65,26 @@ struct Update {
 /// The left-looking schedule of a supernodal analysis and the factorization's work space.
 #[derive(Debug, Default)]
 pub(super) struct SupernodalLblt {
+    schedule: Schedule,
+    /// the supernodes shared out between two threads (`None`: one thread factors them all)
+    split: Option<Split>,
+    /// the calling thread's work space, and the second thread's
+    work: [Work; 2],
+    /// the second thread, when there is a split
+    helper: Option<Helper>,
+}
+
+/// Which earlier supernodes update each supernode.
+#[derive(Debug, Default)]
+struct Schedule {
     /// `updates[ptr[s]..ptr[s + 1]]`: the supernodes that update supernode `s`, in order.
     ptr: Vec<usize>,
     updates: Vec<Update>,
+}
+
+/// One thread's work space.
+#[derive(Debug, Default, Clone)]
+struct Work {
     /// the matrix's row → its row in the current supernode's block (rows below it only)
     local_row: Vec<usize>,
     /// an update's `L_d B_d`, row-major over the rows it touches
@@ -69,9 +99,94 @@ pub(super) struct SupernodalLblt {
     sum: Vec<f64>,
 }
 
+/// The matrix being factored, in the analysis's order: the lower triangle of its columns.
+#[derive(Clone, Copy)]
+struct Matrix<'a> {
+    col_ptr: &'a [usize],
+    row_idx: &'a [usize],
+    values: &'a [f64],
+}
+
+/// The factor's arrays as raw parts, so that two threads can each write the supernodes of their
+/// own subtrees: a supernode's factorization forms slices of its own storage and of the
+/// supernodes that update it, and of nothing else.
+#[derive(Clone, Copy)]
+struct Factor {
+    l: *mut f64,
+    l_len: usize,
+    subdiag: *mut f64,
+    perm_fwd: *mut usize,
+    perm_inv: *mut usize,
+    n: usize,
+}
+
+// SAFETY: a `Factor` is shared between the two threads of one factorization only, which write
+// the storage of disjoint sets of supernodes (whole subtrees) and read only their own.
+unsafe impl Send for Factor {}
+unsafe impl Sync for Factor {}
+
+impl Factor {
+    fn new(
+        l: &mut [f64],
+        subdiag: &mut [f64],
+        perm_fwd: &mut [usize],
+        perm_inv: &mut [usize],
+    ) -> Self {
+        Self {
+            l: l.as_mut_ptr(),
+            l_len: l.len(),
+            subdiag: subdiag.as_mut_ptr(),
+            perm_fwd: perm_fwd.as_mut_ptr(),
+            perm_inv: perm_inv.as_mut_ptr(),
+            n: subdiag.len(),
+        }
+    }
+
+    /// # Safety
+    /// No other reference to `l[range]` may be live while the slice is (its lifetime is the
+    /// caller's to bound).
+    unsafe fn l_mut<'f>(self, range: Range<usize>) -> &'f mut [f64] {
+        assert!(range.start <= range.end && range.end <= self.l_len);
+        unsafe { std::slice::from_raw_parts_mut(self.l.add(range.start), range.len()) }
+    }
+
+    /// # Safety
+    /// No mutable reference to `l[range]` may be live.
+    unsafe fn l<'f>(self, range: Range<usize>) -> &'f [f64] {
+        assert!(range.start <= range.end && range.end <= self.l_len);
+        unsafe { std::slice::from_raw_parts(self.l.add(range.start), range.len()) }
+    }
+
+    /// # Safety
+    /// No other reference to these columns' entries may be live.
+    unsafe fn columns_mut<'f>(
+        self,
+        cols: Range<usize>,
+    ) -> (&'f mut [f64], &'f mut [usize], &'f mut [usize]) {
+        assert!(cols.start <= cols.end && cols.end <= self.n);
+        let (at, len) = (cols.start, cols.len());
+        unsafe {
+            (
+                std::slice::from_raw_parts_mut(self.subdiag.add(at), len),
+                std::slice::from_raw_parts_mut(self.perm_fwd.add(at), len),
+                std::slice::from_raw_parts_mut(self.perm_inv.add(at), len),
+            )
+        }
+    }
+
+    /// # Safety
+    /// No mutable reference to `subdiag[cols]` may be live.
+    unsafe fn subdiag<'f>(self, cols: Range<usize>) -> &'f [f64] {
+        assert!(cols.start <= cols.end && cols.end <= self.n);
+        unsafe { std::slice::from_raw_parts(self.subdiag.add(cols.start), cols.len()) }
+    }
+}
+
 impl SupernodalLblt {
-    /// The schedule of `symbolic`; `None` when the analysis is not supernodal.
-    pub fn new(symbolic: &SymbolicCholesky<usize>) -> Option<Self> {
+    /// The schedule of `symbolic`; `None` when the analysis is not supernodal. With `threads`
+    /// of 2 or more, independent subtrees are shared out between two threads when that is
+    /// estimated to pay ([`subtrees::split`]).
+    pub fn new(symbolic: &SymbolicCholesky<usize>, threads: usize) -> Option<Self> {
         let SymbolicCholeskyRaw::Supernodal(sn) = symbolic.raw() else {
             return None;
         };
@@ -128,23 +243,46 @@ impl SupernodalLblt {
             updates[next[t]] = u;
             next[t] += 1;
         }
-        Some(Self {
-            ptr,
-            updates,
+        let work = Work {
             local_row: vec![NONE; n],
             scaled: vec![0.0; max_rows * max_cols],
             target_rows: vec![0; max_rows],
             saved: vec![0.0; 2 * max_cols],
             local_perm: vec![0; max_cols],
             sum: vec![0.0; max_rows],
+        };
+        let split = if threads >= 2 {
+            subtrees::split(sn)
+        } else {
+            None
+        };
+        let helper = split.as_ref().and_then(|_| Helper::new());
+        let split = split.filter(|_| helper.is_some());
+        let other = if split.is_some() {
+            work.clone()
+        } else {
+            Work::default()
+        };
+        Some(Self {
+            schedule: Schedule { ptr, updates },
+            split,
+            work: [work, other],
+            helper,
         })
+    }
+
+    /// The estimated time of a factorization against one thread's, when it is shared out
+    /// between two.
+    pub fn estimated_parallel_ratio(&self) -> Option<f64> {
+        self.split.as_ref().map(Split::estimated_ratio)
     }
 
     /// Factors `P A Pᵀ = L B Lᵀ`, `A` given by the lower triangle of its columns (entries above
     /// the diagonal are skipped), into faer's layout (see the module docs). `None` when
     /// `symbolic` is not the supernodal analysis this schedule was built from or the arrays do
     /// not fit it. A zero or tiny pivot is not an error here: it shows in `B`, whose pivots the
-    /// caller checks.
+    /// caller checks. Shared out between two threads or not, the arithmetic is the same, in the
+    /// same order, so the factor is the same to the bit.
     #[allow(clippy::too_many_arguments)]
     pub fn factor(
         &mut self,
@@ -162,8 +300,8 @@ impl SupernodalLblt {
         };
         let n = sn.nrows();
         let count = sn.n_supernodes();
-        let fits = self.ptr.len() == count + 1
-            && self.local_row.len() == n
+        let fits = self.schedule.ptr.len() == count + 1
+            && self.work[0].local_row.len() == n
             && col_ptr.len() == n + 1
             && l_values.len() == sn.len_val()
             && subdiag.len() == n
@@ -172,69 +310,109 @@ impl SupernodalLblt {
         if !fits {
             return None;
         }
-        let (begin, end) = (sn.supernode_begin(), sn.supernode_end());
-        let cpv = sn.col_ptr_for_val();
-        for s in 0..count {
-            let (s0, s1) = (begin[s], end[s]);
-            let size = s1 - s0;
-            let pattern = sn.supernode(s).pattern();
-            let rows = size + pattern.len();
-            let (done, rest) = l_values.split_at_mut(cpv[s]);
-            let block = &mut rest[..cpv[s + 1] - cpv[s]];
-            block.fill(0.0);
-            for (i, &r) in pattern.iter().enumerate() {
-                self.local_row[r] = size + i;
+        let a = Matrix {
+            col_ptr,
+            row_idx,
+            values,
+        };
+        let schedule = &self.schedule;
+        let [work, other] = &mut self.work;
+        let f = Factor::new(l_values, subdiag, perm_fwd, perm_inv);
+        let Some(split) = &self.split else {
+            for s in 0..count {
+                // SAFETY: one thread, one supernode at a time
+                unsafe { factor_supernode(sn, schedule, work, a, s, f) };
             }
-            // the matrix's own entries
-            for j in s0..s1 {
-                let col = &mut block[(j - s0) * rows..(j - s0 + 1) * rows];
-                for q in col_ptr[j]..col_ptr[j + 1] {
-                    let i = row_idx[q];
-                    if i < j {
-                        continue;
-                    }
-                    let local = if i < s1 { i - s0 } else { self.local_row[i] };
-                    col[local] += values[q];
-                }
+            return Some(());
+        };
+        let run = |work: &mut Work, group: &[usize]| {
+            for &s in group {
+                // SAFETY: the other thread's supernodes are neither `s` nor any that update it
+                // (those are `s`'s descendants, all in this group)
+                unsafe { factor_supernode(sn, schedule, work, a, s, f) };
             }
-            // the earlier supernodes' updates
-            for u in &self.updates[self.ptr[s]..self.ptr[s + 1]] {
-                let d = u.source;
-                let (d0, d1) = (begin[d], end[d]);
-                let source_pattern = sn.supernode(d).pattern();
-                let source = Source {
-                    block: &done[cpv[d]..cpv[d + 1]],
-                    size: d1 - d0,
-                    rows: d1 - d0 + source_pattern.len(),
-                    subdiag: &subdiag[d0..d1],
-                };
-                let touched = &source_pattern[u.first..];
-                for (t, &r) in self.target_rows.iter_mut().zip(touched) {
-                    *t = if r < s1 { r - s0 } else { self.local_row[r] };
-                }
-                let targets = &self.target_rows[..touched.len()];
-                source.scale_rows(u.first, touched.len(), &mut self.scaled);
-                // a touched row inside the supernode is its own target column
-                for (jj, &c) in targets[..u.mid_end - u.first].iter().enumerate() {
-                    let col = &mut block[c * rows..(c + 1) * rows];
-                    source.subtract(u.first, jj, &self.scaled, targets, col, &mut self.sum);
-                }
-            }
-            let perm = &mut self.local_perm[..size];
-            eliminate_panel(
-                block,
-                rows,
-                size,
-                &mut subdiag[s0..s1],
-                perm,
-                &mut self.saved,
-            );
-            for (i, &p) in perm.iter().enumerate() {
-                perm_fwd[s0 + i] = s0 + p;
-                perm_inv[s0 + p] = s0 + i;
-            }
-        }
+        };
+        let helper = self.helper.as_ref()?;
+        helper.join(
+            || run(other, &split.groups[1]),
+            || run(work, &split.groups[0]),
+        );
+        run(work, &split.top);
         Some(())
+    }
+}
+
+/// Factors supernode `s`.
+///
+/// # Safety
+/// While it runs, no other thread may read or write supernode `s`'s storage, or write that of
+/// the supernodes that update it (its descendants), and the caller holds no reference to any of
+/// it.
+unsafe fn factor_supernode(
+    sn: &SymbolicSupernodalCholesky<usize>,
+    schedule: &Schedule,
+    work: &mut Work,
+    a: Matrix,
+    s: usize,
+    f: Factor,
+) {
+    let (begin, end) = (sn.supernode_begin(), sn.supernode_end());
+    let cpv = sn.col_ptr_for_val();
+    let (s0, s1) = (begin[s], end[s]);
+    let size = s1 - s0;
+    let pattern = sn.supernode(s).pattern();
+    let rows = size + pattern.len();
+    // SAFETY: `s`'s own storage, no other reference to it (the contract)
+    let block = unsafe { f.l_mut(cpv[s]..cpv[s + 1]) };
+    block.fill(0.0);
+    for (i, &r) in pattern.iter().enumerate() {
+        work.local_row[r] = size + i;
+    }
+    // the matrix's own entries
+    for j in s0..s1 {
+        let col = &mut block[(j - s0) * rows..(j - s0 + 1) * rows];
+        for q in a.col_ptr[j]..a.col_ptr[j + 1] {
+            let i = a.row_idx[q];
+            if i < j {
+                continue;
+            }
+            let local = if i < s1 { i - s0 } else { work.local_row[i] };
+            col[local] += a.values[q];
+        }
+    }
+    // the earlier supernodes' updates
+    for u in &schedule.updates[schedule.ptr[s]..schedule.ptr[s + 1]] {
+        let d = u.source;
+        let (d0, d1) = (begin[d], end[d]);
+        let source_pattern = sn.supernode(d).pattern();
+        // SAFETY: a descendant's storage (before `s`'s, disjoint from it), written by no one now
+        let source = unsafe {
+            Source {
+                block: f.l(cpv[d]..cpv[d + 1]),
+                size: d1 - d0,
+                rows: d1 - d0 + source_pattern.len(),
+                subdiag: f.subdiag(d0..d1),
+            }
+        };
+        let touched = &source_pattern[u.first..];
+        for (t, &r) in work.target_rows.iter_mut().zip(touched) {
+            *t = if r < s1 { r - s0 } else { work.local_row[r] };
+        }
+        let targets = &work.target_rows[..touched.len()];
+        source.scale_rows(u.first, touched.len(), &mut work.scaled);
+        // a touched row inside the supernode is its own target column
+        for (jj, &c) in targets[..u.mid_end - u.first].iter().enumerate() {
+            let col = &mut block[c * rows..(c + 1) * rows];
+            source.subtract(u.first, jj, &work.scaled, targets, col, &mut work.sum);
+        }
+    }
+    let perm = &mut work.local_perm[..size];
+    // SAFETY: `s`'s own columns (the contract)
+    let (sub, fwd, inv) = unsafe { f.columns_mut(s0..s1) };
+    eliminate_panel(block, rows, size, sub, perm, &mut work.saved);
+    for (i, &p) in perm.iter().enumerate() {
+        fwd[i] = s0 + p;
+        inv[p] = s0 + i;
     }
 }
 

@@ -652,3 +652,47 @@ fn a_pivot_with_nothing_to_eliminate_clears_the_last_factors_block() {
         );
     }
 }
+
+/// A long chain, dissected into two sides and factored on two threads, gives the factor that one
+/// thread gives, to the bit (the same operations in the same order on each supernode), and its
+/// solution.
+#[test]
+fn two_threads_factor_to_the_same_bits_as_one() {
+    for seed in 1..4 {
+        let (a, m) = chain_kkt(300, seed);
+        let n = a.nrows();
+        let neg = dense_inertia_neg(&a) as i32;
+        let x_true: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).cos() - 0.2).collect();
+        let b = matvec(&a, &x_true);
+        let run = |threads: usize| {
+            let o = FaerLdltOptions {
+                threads,
+                ..Default::default()
+            };
+            unrefined(
+                &a,
+                &b,
+                m,
+                neg,
+                o,
+                &format!("seed {seed}, {threads} threads"),
+            )
+        };
+        let (one, x_one) = run(1);
+        let (two, x_two) = run(2);
+        assert!(one
+            .lblt
+            .as_ref()
+            .unwrap()
+            .estimated_parallel_ratio()
+            .is_none());
+        let ratio = two.lblt.as_ref().unwrap().estimated_parallel_ratio();
+        // the two sides of a chain's middle are about equal
+        assert!(ratio.is_some_and(|r| r < 0.6), "seed {seed}: {ratio:?}");
+        assert_eq!(one.pivot_fwd, two.pivot_fwd, "seed {seed}");
+        assert!(one.l_values == two.l_values, "seed {seed}: L differs");
+        assert!(one.subdiag == two.subdiag, "seed {seed}: B differs");
+        assert!(x_one == x_two, "seed {seed}: solutions differ");
+        assert!(rel_err(&x_two, &x_true) < 1e-7, "seed {seed}");
+    }
+}
