@@ -5,9 +5,9 @@
 //! within tens of microseconds. A thread spawned for each one (`std::thread::scope`) started
 //! 100–230 µs late on this machine, and rayon's `join` from outside its pool ran both halves one
 //! after the other on one worker (the second was not stolen in time). This thread lives as long
-//! as the factorization's schedule and is handed each job by reference. After a job it waits
-//! awake for 0.3 ms, which catches an inertia correction's next factorization, and then sleeps
-//! on a condition variable (woken in 50–100 µs here); the caller waits awake for its half.
+//! as the factorization's schedule and is handed each job by reference. Between jobs it sleeps
+//! on a condition variable (woken in about 50 µs here), and the caller waits awake for the
+//! helper's half, which ends within microseconds of its own when the split is even.
 //! [`Helper::join`] returns only once the job has finished, which is what makes lending it
 //! borrowed data sound.
 
@@ -18,10 +18,10 @@ use std::sync::{Arc, Condvar, Mutex, MutexGuard, PoisonError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-/// How long the helper waits awake for the next job before it sleeps: a factorization's
-/// inertia correction and the solves after it come within this, an interior-point iteration's
-/// next factorization does not.
-const HELPER_SPIN: Duration = Duration::from_micros(300);
+/// How long the helper waits awake for the next job before it sleeps. On the 2 h chain of the
+/// SRHALE day, 0, 0.3 and 3 ms gave the same times (13.7–14.5 s; the next factorization is
+/// usually milliseconds away), so it sleeps at once and leaves the core to others.
+const HELPER_SPIN: Duration = Duration::ZERO;
 /// How long the caller waits awake for the helper's half before it sleeps.
 const CALLER_SPIN: Duration = Duration::from_millis(5);
 
