@@ -120,8 +120,64 @@ pub fn replay(
         ..Default::default()
     };
     spec.driver = DriverSpec::Simulate(settings.clone());
+    let every = restarts.map_or(0, |r| r.every);
+    // restarted windows are independent: the halves of the day from the restart nearest its
+    // middle are replayed on two threads (always as two parts, so that the result does not
+    // depend on the machine's cores)
+    let middle = if every > 0 {
+        (((steps as f64 / 2.0) / every as f64).round() as usize * every).min(steps)
+    } else {
+        0
+    };
+    let part = |range: std::ops::Range<usize>| {
+        march(
+            &spec, source, registry, &settings, schedule, solve, step, range, restarts,
+        )
+    };
+    if middle == 0 || middle >= steps {
+        return part(0..steps);
+    }
+    let two = std::thread::available_parallelism().is_ok_and(|n| n.get() >= 2);
+    let (first, second) = if two {
+        std::thread::scope(|scope| {
+            let later = scope.spawn(|| part(middle..steps));
+            let first = part(0..middle);
+            let second = later
+                .join()
+                .unwrap_or_else(|_| Err("the replay's second half panicked".into()));
+            (first, second)
+        })
+    } else {
+        (part(0..middle), part(middle..steps))
+    };
+    let (mut out, second) = (first?, second?);
+    out.time.extend(second.time);
+    for (name, values) in second.states {
+        out.states.entry(name).or_default().extend(values);
+    }
+    for (name, values) in second.outputs {
+        out.outputs.entry(name).or_default().extend(values);
+    }
+    out.restarts.extend(second.restarts);
+    Ok(out)
+}
+
+/// Replays steps `range`: from the phase's initial state when the range starts at
+/// 0 (recording that start), otherwise from the restart states at its first boundary.
+#[allow(clippy::too_many_arguments)]
+fn march(
+    spec: &ProblemSpec,
+    source: &SourceMap,
+    registry: &Registry,
+    settings: &SimulateDriverSpec,
+    schedule: &IndexMap<String, Vec<f64>>,
+    solve: &[(String, String, Vec<f64>)],
+    step: f64,
+    range: std::ops::Range<usize>,
+    restarts: Option<Restarts>,
+) -> Result<Replayed, String> {
     let mut problem =
-        Problem::from_spec(spec, source.clone(), registry).map_err(|e| e.to_string())?;
+        Problem::from_spec(spec.clone(), source.clone(), registry).map_err(|e| e.to_string())?;
     let mut plan = problem
         .simulation
         .take()
@@ -136,7 +192,16 @@ pub fn replay(
     let output_names: Vec<String> = plan.outputs.iter().map(|r| r.name.clone()).collect();
     let mut s: Vec<f64> = plan.states.iter().map(|s| s.initial).collect();
     let mut out = Replayed::default();
-    let mut marcher = Marcher::new(&mut plan, &settings);
+    if range.start > 0 {
+        let r = restarts.ok_or("the replay can start later only at a restart")?;
+        for (value, name) in s.iter_mut().zip(&state_names) {
+            if let Some(&v) = r.states.get(name).and_then(|v| v.get(range.start)) {
+                *value = v;
+            }
+        }
+        out.restarts.push(range.start);
+    }
+    let mut marcher = Marcher::new(&mut plan, settings);
     let record = |marcher: &Marcher, out: &mut Replayed, t: f64| {
         let plan = marcher.plan();
         let core = &plan.model.core;
@@ -160,7 +225,7 @@ pub fn replay(
             format!("the replay stopped at t = {time:.1} s ({reason}), from t = {t:.1} s")
         }
     };
-    for k in 0..steps {
+    for k in range.clone() {
         for (c, values) in columns.iter().enumerate() {
             marcher.hold(c, values[k]);
         }
@@ -168,11 +233,13 @@ pub fn replay(
             marcher.set_target(e, targets.get(k).copied().unwrap_or(f64::NAN));
         }
         let start = t0 + k as f64 * step;
-        if k == 0 {
+        if k == range.start {
             marcher
                 .enter(marcher.mode, start, &s)
                 .map_err(|e| failure(start, e))?;
-            record(&marcher, &mut out, start);
+            if k == 0 {
+                record(&marcher, &mut out, start);
+            }
         }
         let h = step / settings.substeps as f64;
         for i in 0..settings.substeps {
@@ -181,7 +248,7 @@ pub fn replay(
         }
         record(&marcher, &mut out, start + step);
         if let Some(r) = restarts.filter(|r| r.every > 0 && (k + 1) % r.every == 0) {
-            if k + 1 < steps {
+            if k + 1 < range.end {
                 for (value, name) in s.iter_mut().zip(&state_names) {
                     if let Some(&v) = r.states.get(name).and_then(|v| v.get(k + 1)) {
                         *value = v;
