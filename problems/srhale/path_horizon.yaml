@@ -65,7 +65,7 @@ phase:
           E_batt: { units: J }
           E_total: { units: J }
   # scaled as path_day.yaml (the speed at 30 m/s, the angles at 0.1 rad): this cold horizon
-  # takes 169 iterations against 287 unscaled
+  # took 169 iterations against 287 unscaled (monotone barrier)
   states:
     x: { rate: xdot, initial: 3000.0, guess: "3000*cos(0.011693*(t - 26160))", units: m, ref: 1000.0 }
     y: { rate: ydot, initial: 0.0, guess: "3000*sin(0.011693*(t - 26160))", units: m, ref: 1000.0 }
@@ -99,4 +99,6 @@ connections:
   - { from: motor.P_propulsion, to: P_one_motor }
 outputs: [E_total, soc, P_solar, P_propulsion, P_total, thrust, J, CL, current]
 driver: { type: monolithic, initialize: analysis }
-optimizer: { type: ipm, tolerance: 1.0e-8, max_iterations: 500 }
+# the adaptive barrier, as path_day.yaml's horizons use (this is its first one): 107 iterations
+# from the steady orbit against the monotone barrier's 197 (2026-12-14)
+optimizer: { type: ipm, tolerance: 1.0e-8, max_iterations: 500, mu_strategy: adaptive }
