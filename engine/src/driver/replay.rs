@@ -192,13 +192,17 @@ fn march(
     let output_names: Vec<String> = plan.outputs.iter().map(|r| r.name.clone()).collect();
     let mut s: Vec<f64> = plan.states.iter().map(|s| s.initial).collect();
     let mut out = Replayed::default();
-    if range.start > 0 {
-        let r = restarts.ok_or("the replay can start later only at a restart")?;
+    // the given states at boundary `k`, where it has them
+    let restart_at = |s: &mut [f64], r: Restarts, k: usize| {
         for (value, name) in s.iter_mut().zip(&state_names) {
-            if let Some(&v) = r.states.get(name).and_then(|v| v.get(range.start)) {
+            if let Some(&v) = r.states.get(name).and_then(|v| v.get(k)) {
                 *value = v;
             }
         }
+    };
+    if range.start > 0 {
+        let r = restarts.ok_or("the replay can start later only at a restart")?;
+        restart_at(&mut s, r, range.start);
         out.restarts.push(range.start);
     }
     let mut marcher = Marcher::new(&mut plan, settings);
@@ -249,11 +253,7 @@ fn march(
         record(&marcher, &mut out, start + step);
         if let Some(r) = restarts.filter(|r| r.every > 0 && (k + 1) % r.every == 0) {
             if k + 1 < range.end {
-                for (value, name) in s.iter_mut().zip(&state_names) {
-                    if let Some(&v) = r.states.get(name).and_then(|v| v.get(k + 1)) {
-                        *value = v;
-                    }
-                }
+                restart_at(&mut s, r, k + 1);
                 out.restarts.push(k + 1);
                 marcher
                     .enter(marcher.mode, start + step, &s)

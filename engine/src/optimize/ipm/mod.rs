@@ -299,10 +299,7 @@ impl Ipm {
             let sink = Rc::clone(&self.kkt);
             let options = faer_kkt::FaerLdltOptions {
                 skip_unperturbed_trials: self.settings.skip_unperturbed_trials,
-                threads: self
-                    .settings
-                    .factor_threads
-                    .min(std::thread::available_parallelism().map_or(1, |n| n.get())),
+                threads: self.settings.factor_threads,
                 ..Default::default()
             };
             app.set_linear_backend_factory(Box::new(move |_choice| {

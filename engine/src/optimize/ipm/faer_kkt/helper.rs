@@ -6,8 +6,10 @@
 //! 100–230 µs late on this machine, and rayon's `join` from outside its pool ran both halves one
 //! after the other on one worker (the second was not stolen in time). This thread lives as long
 //! as the factorization's schedule and is handed each job by reference. Between jobs it sleeps
-//! on a condition variable (woken in about 50 µs here), and the caller waits awake for the
-//! helper's half, which ends within microseconds of its own when the split is even.
+//! on a condition variable (woken in about 50 µs here; waiting awake 0.3 or 3 ms for the next
+//! job gave the same 2 h chain times, as the next factorization is milliseconds away), and the
+//! caller waits awake for the helper's half, which ends within microseconds of its own when
+//! the split is even.
 //! [`Helper::join`] returns only once the job has finished, which is what makes lending it
 //! borrowed data sound.
 
@@ -18,10 +20,6 @@ use std::sync::{Arc, Condvar, Mutex, MutexGuard, PoisonError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-/// How long the helper waits awake for the next job before it sleeps. On the 2 h chain of the
-/// SRHALE day, 0, 0.3 and 3 ms gave the same times (13.7–14.5 s; the next factorization is
-/// usually milliseconds away), so it sleeps at once and leaves the core to others.
-const HELPER_SPIN: Duration = Duration::ZERO;
 /// How long the caller waits awake for the helper's half before it sleeps.
 const CALLER_SPIN: Duration = Duration::from_millis(5);
 
@@ -55,8 +53,6 @@ struct Shared {
     state: Mutex<State>,
     posted: Condvar,
     done: Condvar,
-    /// a job is posted (read without the lock while the helper waits awake)
-    has_job: AtomicBool,
     /// the job is done (read without the lock while the caller waits awake)
     has_done: AtomicBool,
 }
@@ -108,7 +104,6 @@ impl Helper {
             }),
             posted: Condvar::new(),
             done: Condvar::new(),
-            has_job: AtomicBool::new(false),
             has_done: AtomicBool::new(false),
         });
         let theirs = Arc::clone(&shared);
@@ -144,7 +139,6 @@ impl Helper {
                 call: call::<A>,
             });
             self.shared.has_done.store(false, Ordering::Release);
-            self.shared.has_job.store(true, Ordering::Release);
             st.helper_asleep
         };
         if asleep {
@@ -195,7 +189,6 @@ fn wait_done(shared: &Shared) -> Option<Box<dyn Any + Send>> {
 impl Drop for Helper {
     fn drop(&mut self) {
         self.shared.lock().slot = Slot::Quit;
-        self.shared.has_job.store(true, Ordering::Release);
         self.shared.posted.notify_one();
         if let Some(t) = self.thread.take() {
             let _ = t.join();
@@ -206,7 +199,6 @@ impl Drop for Helper {
 /// The helper thread: each posted job, until told to quit.
 fn serve(shared: &Shared) {
     loop {
-        spin_until(&shared.has_job, HELPER_SPIN);
         let mut st = shared.lock();
         let job = loop {
             match std::mem::replace(&mut st.slot, Slot::Idle) {
@@ -221,7 +213,6 @@ fn serve(shared: &Shared) {
                 .unwrap_or_else(PoisonError::into_inner);
             st.helper_asleep = false;
         };
-        shared.has_job.store(false, Ordering::Release);
         drop(st);
         // SAFETY: the poster waits for `Done` before the job's data goes away
         let r = catch_unwind(AssertUnwindSafe(|| unsafe { (job.call)(job.data) }));

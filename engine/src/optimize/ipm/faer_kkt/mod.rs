@@ -163,10 +163,10 @@ pub struct FaerLdltOptions {
     /// LBLᵀ: factor with faer's own kernels instead of `supernodal_factor`'s loops (the same
     /// pivot rule and layout, summed in another order; kept for comparison).
     pub faer_factor: bool,
-    /// LBLᵀ by the loops: the threads a factorization may use. With 2 or more, independent
-    /// subtrees of the elimination tree are factored on two threads at once when that is
-    /// estimated to save time (`subtrees`), to the same bits as on one. The default is 2, or 1
-    /// on a machine with one core.
+    /// LBLᵀ by the loops: the threads a factorization may use. With 2 or more, on a machine
+    /// with two cores or more, independent subtrees of the elimination tree are factored on two
+    /// threads at once when that is estimated to save time (`subtrees`), to the same bits as on
+    /// one.
     pub threads: usize,
     /// Print one line per factorization to stderr.
     pub verbose: bool,
@@ -189,7 +189,7 @@ impl Default for FaerLdltOptions {
             skip_unperturbed_trials: 0,
             faer_solve: false,
             faer_factor: false,
-            threads: std::thread::available_parallelism().map_or(1, |n| n.get().min(2)),
+            threads: 2,
             verbose: false,
         }
     }

@@ -4,7 +4,7 @@
 //!
 //! A large merged graph is first cut in two by one level of nested dissection (`dissected`), so
 //! that the factorization's elimination tree has two independent halves for two threads. On the
-//! SRHALE reference horizon the factor then has 108,360 nonzeros against AMD's 110,312.
+//! SRHALE reference horizon the factor then has 108,488 nonzeros against AMD's 110,312.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::SymbolicSparseColMatRef;
@@ -27,43 +27,19 @@ pub fn kkt_pair_ordering(
     n_neg: usize,
 ) -> Option<Vec<usize>> {
     let n_pos = n - n_neg.min(n);
-    // full adjacency (no diagonal)
-    let mut deg = vec![0usize; n];
-    for j in 0..n {
-        for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
-            if i != j {
-                deg[i] += 1;
-                deg[j] += 1;
-            }
-        }
-    }
-    let mut adj_ptr = vec![0usize; n + 1];
-    for i in 0..n {
-        adj_ptr[i + 1] = adj_ptr[i] + deg[i];
-    }
-    let mut fill = adj_ptr.clone();
-    let mut adj = vec![0usize; adj_ptr[n]];
-    for j in 0..n {
-        for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
-            if i != j {
-                adj[fill[i]] = j;
-                fill[i] += 1;
-                adj[fill[j]] = i;
-                fill[j] += 1;
-            }
-        }
-    }
+    let (adj_ptr, adj) = symmetric_adjacency(n, col_ptr, row_idx);
+    let deg = |i: usize| adj_ptr[i + 1] - adj_ptr[i];
     // greedy matching: multiplier rows with fewest primal neighbours first
     let mut mate = vec![usize::MAX; n];
     let mut rows: Vec<usize> = (n_pos..n).collect();
-    rows.sort_by_key(|&r| deg[r]);
+    rows.sort_by_key(|&r| deg(r));
     for r in rows {
         let mut best = usize::MAX;
         let mut best_deg = usize::MAX;
         for &c in &adj[adj_ptr[r]..adj_ptr[r + 1]] {
-            if c < n_pos && mate[c] == usize::MAX && deg[c] < best_deg {
+            if c < n_pos && mate[c] == usize::MAX && deg(c) < best_deg {
                 best = c;
-                best_deg = deg[c];
+                best_deg = deg(c);
             }
         }
         if best != usize::MAX {
@@ -124,6 +100,36 @@ pub fn kkt_pair_ordering(
     Some(fwd)
 }
 
+/// The neighbours of each node of a symmetric pattern given by one triangle of its columns
+/// (diagonal entries skipped): node `i`'s are `adj[ptr[i]..ptr[i + 1]]`.
+fn symmetric_adjacency(n: usize, col_ptr: &[usize], row_idx: &[usize]) -> (Vec<usize>, Vec<usize>) {
+    let mut ptr = vec![0usize; n + 1];
+    for j in 0..n {
+        for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+            if i != j {
+                ptr[i + 1] += 1;
+                ptr[j + 1] += 1;
+            }
+        }
+    }
+    for i in 0..n {
+        ptr[i + 1] += ptr[i];
+    }
+    let mut fill = ptr.clone();
+    let mut adj = vec![0usize; ptr[n]];
+    for j in 0..n {
+        for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+            if i != j {
+                adj[fill[i]] = j;
+                fill[i] += 1;
+                adj[fill[j]] = i;
+                fill[j] += 1;
+            }
+        }
+    }
+    (ptr, adj)
+}
+
 /// AMD's order of a graph given by the strict lower triangle of its columns: `perm[k]` is the
 /// node eliminated `k`-th.
 fn amd(nc: usize, cp: &[usize], ri: &[usize]) -> Option<Vec<usize>> {
@@ -157,8 +163,8 @@ const DISSECT_FROM: usize = 400;
 const SEPARATOR_AT_MOST: f64 = 0.05;
 
 /// One level of nested dissection: a separator from the middle of a breadth-first level
-/// structure rooted at a pseudo-peripheral node, the two sides ordered by AMD each, then the
-/// separator. The two sides become independent subtrees of the elimination tree, which two
+/// structure rooted at a pseudo-peripheral node, then AMD's order of the whole graph with the
+/// separator made a clique, rearranged as one side, the other, and the separator. The two sides become independent subtrees of the elimination tree, which two
 /// threads factor at once (`subtrees`). On a collocation horizon the levels run along time and
 /// a middle level is a handful of one node's variables, so the fill hardly grows. `None` when
 /// the graph is small, or no level is a small enough separator (a variable coupled to every
@@ -167,28 +173,7 @@ fn dissected(nc: usize, cp: &[usize], ri: &[usize]) -> Option<Vec<usize>> {
     if nc < DISSECT_FROM {
         return None;
     }
-    // symmetric adjacency
-    let mut deg = vec![0usize; nc];
-    for a in 0..nc {
-        for &b in &ri[cp[a]..cp[a + 1]] {
-            deg[a] += 1;
-            deg[b] += 1;
-        }
-    }
-    let mut ptr = vec![0usize; nc + 1];
-    for a in 0..nc {
-        ptr[a + 1] = ptr[a] + deg[a];
-    }
-    let mut at = ptr.clone();
-    let mut adj = vec![0usize; ptr[nc]];
-    for a in 0..nc {
-        for &b in &ri[cp[a]..cp[a + 1]] {
-            adj[at[a]] = b;
-            at[a] += 1;
-            adj[at[b]] = a;
-            at[b] += 1;
-        }
-    }
+    let (ptr, adj) = symmetric_adjacency(nc, cp, ri);
     let bfs = |root: usize, level: &mut Vec<usize>| -> usize {
         level.iter_mut().for_each(|l| *l = usize::MAX);
         level[root] = 0;

@@ -48,16 +48,22 @@ impl Split {
     }
 }
 
+/// The supernode that holds each column of `sn`.
+pub(super) fn column_owner(sn: &SymbolicSupernodalCholesky<usize>) -> Vec<usize> {
+    let (begin, end) = (sn.supernode_begin(), sn.supernode_end());
+    let mut owner = vec![0usize; sn.nrows()];
+    for s in 0..sn.n_supernodes() {
+        owner[begin[s]..end[s]].fill(s);
+    }
+    owner
+}
+
 /// The split of `sn`'s supernodes between two threads, or `None` when a supernode comes before
 /// a descendant or no split is estimated to save at least 15 % of the time.
 pub(super) fn split(sn: &SymbolicSupernodalCholesky<usize>) -> Option<Split> {
-    let n = sn.nrows();
     let count = sn.n_supernodes();
     let (begin, end) = (sn.supernode_begin(), sn.supernode_end());
-    let mut owner = vec![0usize; n];
-    for s in 0..count {
-        owner[begin[s]..end[s]].fill(s);
-    }
+    let owner = column_owner(sn);
     let mut parent = vec![NONE; count];
     let mut own = vec![0.0f64; count];
     for s in 0..count {

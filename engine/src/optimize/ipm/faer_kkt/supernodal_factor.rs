@@ -184,8 +184,8 @@ impl Factor {
 
 impl SupernodalLblt {
     /// The schedule of `symbolic`; `None` when the analysis is not supernodal. With `threads`
-    /// of 2 or more, independent subtrees are shared out between two threads when that is
-    /// estimated to pay ([`subtrees::split`]).
+    /// of 2 or more on a machine of two cores or more, independent subtrees are shared out
+    /// between two threads when that is estimated to pay ([`subtrees::split`]).
     pub fn new(symbolic: &SymbolicCholesky<usize>, threads: usize) -> Option<Self> {
         let SymbolicCholeskyRaw::Supernodal(sn) = symbolic.raw() else {
             return None;
@@ -193,10 +193,7 @@ impl SupernodalLblt {
         let n = sn.nrows();
         let count = sn.n_supernodes();
         let (begin, end) = (sn.supernode_begin(), sn.supernode_end());
-        let mut owner = vec![0usize; n];
-        for s in 0..count {
-            owner[begin[s]..end[s]].fill(s);
-        }
+        let owner = subtrees::column_owner(sn);
         // each source's pattern is sorted, so the rows of one target are consecutive in it
         let mut found: Vec<(usize, Update)> = Vec::new();
         let (mut max_rows, mut max_cols) = (0usize, 0usize);
@@ -251,7 +248,8 @@ impl SupernodalLblt {
             local_perm: vec![0; max_cols],
             sum: vec![0.0; max_rows],
         };
-        let split = if threads >= 2 {
+        let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
+        let split = if threads.min(cores) >= 2 {
             subtrees::split(sn)
         } else {
             None
