@@ -418,6 +418,69 @@ optimizer: { type: ipm, tolerance: 1.0e-12 }
     assert!(why.contains("`u` is not held"), "{why}");
 }
 
+/// The replay checks the phase's bounds between the nodes. With u held at 1, x = t, and the
+/// output w = sin(πx) is 0 at every node (t = 0, 1, 2), where the path constraint |w| ≤ 0.5
+/// holds; flown, w leaves it over (1/6, 5/6) and (7/6, 11/6), 4/3 s in all, by 0.5 at most.
+/// At 50 sub-steps a step the time outside is counted to a sub-step (0.02 s) per stretch. The
+/// state bound x ≤ 2.5 holds, by 0.5 at the end. Replayed in two halves (restarted every step), the same figures.
+#[test]
+fn the_replay_reports_bounds_left_between_the_nodes() {
+    let text = r#"
+name: arches
+phase:
+  transcription: { type: trapezoidal, segments: 2 }
+  duration: 2.0
+  components:
+    - name: dynamics
+      type: expr
+      options: { exprs: ["xdot = u", "w = sin(pi*x)"] }
+  states:
+    x: { rate: xdot, initial: 0.0, upper: 2.5, guess: [0.0, 2.0] }
+  controls:
+    u: { hold: true, lower: 1.0, upper: 1.0, guess: [1.0] }
+  path_constraints:
+    w: { lower: -0.5, upper: 0.5 }
+  objective: { final: x }
+driver: { type: receding_horizon, horizon: 2, keep: 2, shift: 2, replay: { substeps: 50 } }
+optimizer: { type: ipm, tolerance: 1.0e-10 }
+"#;
+    let registry = solstice_components::registry();
+    let h = 2.0 / 100.0;
+    for restarted in [false, true] {
+        let text = if restarted {
+            text.replace("substeps: 50 }", "substeps: 50, restart_every: 1 }")
+        } else {
+            text.to_string()
+        };
+        let mut p =
+            solstice_engine::driver::Problem::from_text("arches.yaml", &text, &[], &registry)
+                .unwrap();
+        let r = p.run(&Default::default());
+        assert_eq!(r.status, "converged", "{}", r.message);
+        let bounds = &r.metrics["replay"]["bounds"];
+        let w = &bounds["path_constraints"]["w"];
+        assert_eq!(w["held"], false, "{w}");
+        let outside = w["time_outside_s"].as_f64().unwrap();
+        assert!((outside - 4.0 / 3.0).abs() <= 2.0 * h, "{w}");
+        let worst = w["worst_excursion"].as_f64().unwrap();
+        assert!((worst - 0.5).abs() < 1e-9, "{w}");
+        let at = w["worst_at_s"].as_f64().unwrap();
+        assert!((at - 0.5).abs() < 1e-9 || (at - 1.5).abs() < 1e-9, "{w}");
+        let first = w["first_outside_s"].as_f64().unwrap();
+        assert!(first > 1.0 / 6.0 && first <= 1.0 / 6.0 + h, "{w}");
+        let x = &bounds["states"]["x"];
+        assert_eq!(x["held"], true, "{x}");
+        assert_eq!(x["upper"], 2.5, "{x}");
+        // the closest it came, as a negative excursion, at the end
+        let margin = x["worst_excursion"].as_f64().unwrap();
+        assert!((margin + 0.5).abs() < 1e-9, "{x}");
+        assert!(
+            (x["worst_at_s"].as_f64().unwrap() - 2.0).abs() < 1e-9,
+            "{x}"
+        );
+    }
+}
+
 /// Several collocation elements per control step refine the dynamics while the held control
 /// keeps one value per step: on ẋ = u·x with Radau of order 1 (implicit Euler), four steps
 /// give x(1) = (4/3)⁴ = 3.1605 against e, and four elements in each give (16/15)¹⁶ = 2.8084.

@@ -160,6 +160,16 @@ subproblems:
       night_speed_ms: "last(finite(timeseries.V))"
       night_thrust_n: "last(finite(timeseries.thrust))"
       flight_modes: metrics.flight_modes
+      # the bounds the path leaves as flown, between the collocation nodes (the replay checks
+      # them at every sub-step): time outside, and the largest excursion (negative: the margin)
+      gamma_outside_s: metrics.replay.bounds.states.gamma.time_outside_s
+      gamma_excursion_rad: metrics.replay.bounds.states.gamma.worst_excursion
+      h_outside_s: metrics.replay.bounds.states.h.time_outside_s
+      h_excursion_m: metrics.replay.bounds.states.h.worst_excursion
+      radius_outside_s: metrics.replay.bounds.path_constraints.radius2.time_outside_s
+      radius2_excursion_km2: metrics.replay.bounds.path_constraints.radius2.worst_excursion
+      P_total_outside_s: metrics.replay.bounds.path_constraints.P_total.time_outside_s
+      CL_outside_s: metrics.replay.bounds.path_constraints.CL.time_outside_s
       # the motor's peaks over the flown day, against the ratings the design sized it for
       peak_current_a: "max(finite(timeseries.current))"
       peak_motor_power_w: "max(finite(timeseries.P_motor))"

@@ -13,6 +13,7 @@ mod monolithic;
 mod nested;
 mod receding;
 pub mod replay;
+pub mod replay_bounds;
 mod report;
 pub mod scenario;
 mod simulate;

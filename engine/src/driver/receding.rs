@@ -424,7 +424,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
     report
 }
 
-/// One line of the replay's end differences.
+/// One line of the replay's end differences, and one of the bounds it left between the nodes.
 fn summary(check: &serde_json::Value) -> String {
     if let Some(e) = check.get("error").and_then(|e| e.as_str()) {
         return e.to_string();
@@ -441,8 +441,9 @@ fn summary(check: &serde_json::Value) -> String {
         }
     }
     format!(
-        "end differences (replayed − collocation): {}",
-        parts.join(", ")
+        "end differences (replayed − collocation): {}\nreplay: {}",
+        parts.join(", "),
+        super::replay_bounds::summary(&check["bounds"])
     )
 }
 
@@ -509,6 +510,7 @@ fn replay_check(
         every,
         states: &boundary_states,
     });
+    let bounds = super::replay_bounds::phase_bounds(problem);
     let replayed = match super::replay::replay(
         &problem.original,
         &problem.source,
@@ -517,6 +519,7 @@ fn replay_check(
         &solve,
         substeps,
         restarts,
+        &bounds,
     ) {
         Ok(r) => r,
         Err(e) => {
@@ -527,10 +530,12 @@ fn replay_check(
                     .collect()
             };
             let state_names = names.iter().take(states).map(|n| n.0.clone()).collect();
+            let unchecked = vec![super::replay_bounds::Excursion::default(); bounds.len()];
             return json!({
                 "error": e,
                 "states": blank(state_names),
                 "outputs": blank(problem.spec.outputs.clone()),
+                "bounds": super::replay_bounds::report(&bounds, &unchecked),
             });
         }
     };
@@ -579,6 +584,7 @@ fn replay_check(
         "until_s": replayed.time.last(),
         "states": state_checks,
         "outputs": output_checks,
+        "bounds": super::replay_bounds::report(&bounds, &replayed.excursions),
     })
 }
 

@@ -9,6 +9,7 @@
 //! beside the collocation's figure. The replay is open loop: on an unstable mode the
 //! difference grows, and it is reported, not corrected.
 
+use super::replay_bounds::{Bound, BoundWatch, Excursion};
 use super::simulate::march::{Interrupt, Marcher};
 use super::Problem;
 use crate::registry::Registry;
@@ -34,6 +35,8 @@ pub struct Replayed {
     /// The boundaries (step indices) where the replay started again from given states; the
     /// values recorded there are the replayed ones, before the restart.
     pub restarts: Vec<usize>,
+    /// What the replay saw of each bound it was given, checked at every sub-step's end.
+    pub excursions: Vec<Excursion>,
 }
 
 /// Where a replay starts again: every `every` steps, from `states` (each state's values at
@@ -52,6 +55,8 @@ pub struct Restarts<'a> {
 /// output, the control solved so that the output follows its values (one per step), and those
 /// values (a battery's power left free so that the surplus follows the optimum's, say).
 /// With `restarts`, the states are set back to the given ones at every `every`-th boundary.
+/// Each of `bounds` is checked at the end of every sub-step ([`Replayed::excursions`]).
+#[allow(clippy::too_many_arguments)]
 pub fn replay(
     spec: &ProblemSpec,
     source: &SourceMap,
@@ -60,6 +65,7 @@ pub fn replay(
     solve: &[(String, String, Vec<f64>)],
     substeps: usize,
     restarts: Option<Restarts>,
+    bounds: &[Bound],
 ) -> Result<Replayed, String> {
     let phase = spec.phase.as_ref().ok_or("no phase to replay")?;
     let DurationSpec::Fixed(duration) = phase.duration else {
@@ -131,7 +137,7 @@ pub fn replay(
     };
     let part = |range: std::ops::Range<usize>| {
         march(
-            &spec, source, registry, &settings, schedule, solve, step, range, restarts,
+            &spec, source, registry, &settings, schedule, solve, step, range, restarts, bounds,
         )
     };
     if middle == 0 || middle >= steps {
@@ -159,6 +165,9 @@ pub fn replay(
         out.outputs.entry(name).or_default().extend(values);
     }
     out.restarts.extend(second.restarts);
+    for (seen, later) in out.excursions.iter_mut().zip(&second.excursions) {
+        seen.merge(later);
+    }
     Ok(out)
 }
 
@@ -175,6 +184,7 @@ fn march(
     step: f64,
     range: std::ops::Range<usize>,
     restarts: Option<Restarts>,
+    bounds: &[Bound],
 ) -> Result<Replayed, String> {
     let mut problem =
         Problem::from_spec(spec.clone(), source.clone(), registry).map_err(|e| e.to_string())?;
@@ -205,6 +215,7 @@ fn march(
         restart_at(&mut s, r, range.start);
         out.restarts.push(range.start);
     }
+    let mut watch = BoundWatch::new(bounds, &plan.model.core);
     let mut marcher = Marcher::new(&mut plan, settings);
     let record = |marcher: &Marcher, out: &mut Replayed, t: f64| {
         let plan = marcher.plan();
@@ -249,6 +260,7 @@ fn march(
         for i in 0..settings.substeps {
             let t = start + h * i as f64;
             s = marcher.advance(t, &s, h).map_err(|e| failure(t, e))?;
+            watch.observe(&marcher.plan().model.core, t + h, h);
         }
         record(&marcher, &mut out, start + step);
         if let Some(r) = restarts.filter(|r| r.every > 0 && (k + 1) % r.every == 0) {
@@ -261,5 +273,6 @@ fn march(
             }
         }
     }
+    out.excursions = watch.seen;
     Ok(out)
 }
