@@ -18,8 +18,13 @@ quantities:
   battery_mass: 127.0          # kg, the paper's first iteration, where the sizing starts
   specific_energy_wh_kg: 300.0
   day_s: 86400.0               # the flown day, from sunrise, at the files' 15 s steps
-  # collocation elements in each 15 s step of the path, its controls held across them (the
-  # accuracy refinement; the README has what 2 changes and costs)
+  # the path's transcription: Radau collocation of `order` on `elements` elements in each 15 s
+  # step, the controls held across the step. At order 3 the flown path leaves its bounds
+  # between the nodes (the flight-path angle by up to 12 degrees, h_min by 21 m, in the
+  # restarted replay's 150 s windows) and the replay corrects the day's energy by 0.2-0.8 %.
+  # Order 4 (`--set quantities.order=4`) cut sweep 1's worst excursions by about half, at 2.9
+  # times the path's cost (README, "Bounds between the nodes")
+  order: 3
   elements: 1
   # the trajectory the first propulsion design is for: the steady orbit at 383 kg, held all
   # day (propulsion_design.yaml's own default); the path replaces it
@@ -130,6 +135,7 @@ subproblems:
     problem: path_day.yaml
     set:
       phase.duration: day_s
+      phase.transcription.order: order
       phase.transcription.elements: elements
       inputs.mass: total_mass
       inputs.battery_mass: battery_mass
