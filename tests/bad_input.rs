@@ -249,3 +249,29 @@ fn nan_during_optimization_backs_off_and_keeps_the_best_point() {
     // better than the start point f(1) = 16
     assert!(f < 16.0, "{f}");
 }
+
+/// A flight-mode event that reads no column of the time series names its place and the
+/// column it meant.
+#[test]
+fn an_event_on_an_unknown_column_names_its_place() {
+    let e = err("name: t
+phase:
+  transcription: { type: trapezoidal, segments: 2 }
+  duration: 2.0
+  components:
+    - { name: dynamics, type: expr, options: { exprs: [\"xdot = u\"] } }
+  states:
+    x: { rate: xdot, initial: 0.0 }
+  controls:
+    u: { lower: 1.0, upper: 1.0 }
+  objective: { final: x }
+flight_modes:
+  modes: [{ name: flight }]
+  events: { past_half: \"xx >= 0.5\" }
+");
+    assert!(e.contains("test.yaml:14"), "{e}");
+    assert!(
+        e.contains("`xx` is not a time-series column (did you mean x"),
+        "{e}"
+    );
+}

@@ -422,7 +422,9 @@ optimizer: { type: ipm, tolerance: 1.0e-12 }
 /// output w = sin(πx) is 0 at every node (t = 0, 1, 2), where the path constraint |w| ≤ 0.5
 /// holds; flown, w leaves it over (1/6, 5/6) and (7/6, 11/6), 4/3 s in all, by 0.5 at most.
 /// At 50 sub-steps a step the time outside is counted to a sub-step (0.02 s) per stretch. The
-/// state bound x ≤ 2.5 holds, by 0.5 at the end. Replayed in two halves (restarted every step), the same figures.
+/// state bound x ≤ 2.5 holds, by 0.5 at the end. Replayed in two halves (restarted every
+/// step), the same figures. The flight-mode analysis's events read the same trajectory: x
+/// passes 0.5 between the nodes at t = 0 and 1, at t = 0.5 by linear interpolation.
 #[test]
 fn the_replay_reports_bounds_left_between_the_nodes() {
     let text = r#"
@@ -441,6 +443,9 @@ phase:
   path_constraints:
     w: { lower: -0.5, upper: 0.5 }
   objective: { final: x }
+flight_modes:
+  modes: [{ name: flight }]
+  events: { past_half: "x >= 0.5", never: "x >= 5" }
 driver: { type: receding_horizon, horizon: 2, keep: 2, shift: 2, replay: { substeps: 50 } }
 optimizer: { type: ipm, tolerance: 1.0e-10 }
 "#;
@@ -478,6 +483,11 @@ optimizer: { type: ipm, tolerance: 1.0e-10 }
             (x["worst_at_s"].as_f64().unwrap() - 2.0).abs() < 1e-9,
             "{x}"
         );
+        let events = &r.metrics["flight_modes"]["events"];
+        let past = events["past_half"].as_array().unwrap();
+        assert_eq!(past.len(), 1, "{events}");
+        assert!((past[0].as_f64().unwrap() - 0.5).abs() < 1e-9, "{events}");
+        assert_eq!(events["never"], serde_json::json!([]), "{events}");
     }
 }
 

@@ -166,6 +166,8 @@ subproblems:
       night_speed_ms: "last(finite(timeseries.V))"
       night_thrust_n: "last(finite(timeseries.thrust))"
       flight_modes: metrics.flight_modes
+      # when the battery's account crosses zero on the flown path (null if it never does)
+      battery_empty_s: "first(metrics.flight_modes.events.battery_empty)"
       # the bounds the path leaves as flown, between the collocation nodes (the replay checks
       # them at every sub-step): time outside, and the largest excursion (negative: the margin)
       gamma_outside_s: metrics.replay.bounds.states.gamma.time_outside_s
@@ -211,6 +213,8 @@ subproblems:
       phase.states.E_batt.initial: initial_charge_j
     results:
       baseline_end_of_day_energy_kwh: "last(timeseries.E_total_kwh)"
+      baseline_battery_empty_s: "first(metrics.events.battery_empty)"
+      next_sunrise_s: "last(metrics.events.sunrise)"
     # the paper's gain (its Fig. 10) is the difference in end-of-day state of charge, in
     # points of the battery's capacity: 20.2 % of 134 kg at 300 Wh/kg is 8.1 kWh, its +2.36 h
     # at a 3.4 kW night draw
@@ -219,6 +223,11 @@ subproblems:
         100*(end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/battery_capacity_kwh
       collocation_energy_gain_percent: >-
         100*(collocation_end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/battery_capacity_kwh
+      # endurance: how long before the next sunrise each battery runs out, and how much later
+      # the path's does than the orbit's (the flown counterpart of the paper's +2.36 h)
+      battery_empty_before_sunrise_h: "(next_sunrise_s - battery_empty_s)/3600"
+      baseline_battery_empty_before_sunrise_h: "(next_sunrise_s - baseline_battery_empty_s)/3600"
+      battery_lasts_longer_h: "(battery_empty_s - baseline_battery_empty_s)/3600"
 # the final sweep's path, as the paper's figures draw it (local standard time in hours)
 plots:
   - { file: energy.png, title: "Total and battery energy (Fig. 7a)", x: time, x_scale: 2.77778e-4,

@@ -102,6 +102,8 @@ outputs: [E_total, soc, P_solar, P_propulsion, P_total, thrust, J, CL, current, 
 # swing) joins its neighbour
 flight_modes:
   min_duration: 900.0
+  # the instant the battery's account crosses zero: the aircraft would fly no further on it
+  events: { battery_empty: "E_batt <= 0" }
   modes:
     - { name: night, when: ["zenith >= pi/2"] }
     - { name: climb, when: ["gamma >= 0.002", "h >= 18400"] }

@@ -5,6 +5,10 @@
 //! node (the last stretch ends at the last node). A stretch shorter than `min_duration` joins
 //! the stretch before it (the first one joins the next), and neighbours of one mode merge, so
 //! a phugoid's flicker between climbing and descending does not count as modes.
+//!
+//! Its `events` are the instants a condition becomes true (`battery_empty: "E_batt <= 0"`):
+//! between two rows where its `g` goes from below zero to zero or above, at the linear
+//! interpolation of `g`'s zero, as the simulation locates its events.
 
 use super::report::TimeSeries;
 use crate::expr::Expression;
@@ -53,36 +57,86 @@ fn compile(text: &str, columns: &[String]) -> Result<Test, String> {
     })
 }
 
+/// Where a condition of the analysis is written: a mode's `when` entry, or an event.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Place {
+    /// Mode `0`, condition `1`.
+    Mode(usize, usize),
+    /// The event of this name.
+    Event(String),
+}
+
 /// Checks that every condition parses and reads columns of the time series.
-pub fn validate(spec: &FlightModesSpec, columns: &[String]) -> Result<(), (usize, usize, String)> {
+pub fn validate(spec: &FlightModesSpec, columns: &[String]) -> Result<(), (Place, String)> {
     for (m, mode) in spec.modes.iter().enumerate() {
         for (c, text) in mode.when.iter().enumerate() {
-            compile(text, columns).map_err(|e| (m, c, e))?;
+            compile(text, columns).map_err(|e| (Place::Mode(m, c), e))?;
         }
     }
+    for (name, text) in &spec.events {
+        compile(text, columns).map_err(|e| (Place::Event(name.clone()), e))?;
+    }
     Ok(())
+}
+
+impl Test {
+    /// `g` at one row.
+    fn value(&self, row: &[f64]) -> f64 {
+        let args: Vec<[f64; 1]> = self.columns.iter().map(|&c| [row[c]]).collect();
+        let slices: Vec<&[f64]> = args.iter().map(|a| a.as_slice()).collect();
+        let mut g = [0.0];
+        self.expression.evaluate(&slices, &mut g);
+        g[0]
+    }
+}
+
+fn time_column(series: &TimeSeries) -> Result<usize, String> {
+    series
+        .columns
+        .iter()
+        .position(|c| c == "time")
+        .ok_or_else(|| "the time series has no `time` column".to_string())
+}
+
+/// The instants each of `spec`'s events becomes true along `series`, by name. Rows whose `g`
+/// is not finite (a horizon never flown) are skipped.
+pub fn events(
+    spec: &FlightModesSpec,
+    series: &TimeSeries,
+) -> Result<indexmap::IndexMap<String, Vec<f64>>, String> {
+    let time = time_column(series)?;
+    let mut out = indexmap::IndexMap::new();
+    for (name, text) in &spec.events {
+        let test = compile(text, &series.columns)?;
+        let mut times = Vec::new();
+        let mut previous: Option<(f64, f64)> = None;
+        for row in &series.rows {
+            let (t, g) = (row[time], test.value(row));
+            if !g.is_finite() || !t.is_finite() {
+                continue;
+            }
+            if let Some((t0, g0)) = previous {
+                if g0 < 0.0 && g >= 0.0 {
+                    times.push(t0 + (t - t0) * g0 / (g0 - g));
+                }
+            }
+            previous = Some((t, g));
+        }
+        out.insert(name.clone(), times);
+    }
+    Ok(out)
 }
 
 /// The stretches of `series` (which has a `time` column) under `spec`; nodes in no mode are
 /// `unclassified`.
 pub fn classify(spec: &FlightModesSpec, series: &TimeSeries) -> Result<Vec<ModeStretch>, String> {
-    let time = series
-        .columns
-        .iter()
-        .position(|c| c == "time")
-        .ok_or("the time series has no `time` column")?;
+    let time = time_column(series)?;
     let tests: Vec<Vec<Test>> = spec
         .modes
         .iter()
         .map(|m| m.when.iter().map(|t| compile(t, &series.columns)).collect())
         .collect::<Result<_, _>>()?;
-    let holds = |test: &Test, row: &[f64]| {
-        let args: Vec<[f64; 1]> = test.columns.iter().map(|&c| [row[c]]).collect();
-        let slices: Vec<&[f64]> = args.iter().map(|a| a.as_slice()).collect();
-        let mut g = [0.0];
-        test.expression.evaluate(&slices, &mut g);
-        g[0] >= 0.0
-    };
+    let holds = |test: &Test, row: &[f64]| test.value(row) >= 0.0;
     let label = |row: &[f64]| {
         tests
             .iter()
@@ -170,6 +224,7 @@ mod tests {
         FlightModesSpec {
             modes: vec![mode("high", &["h >= 20000"]), mode("low", &[])],
             min_duration,
+            events: indexmap::IndexMap::new(),
         }
     }
 
@@ -199,13 +254,34 @@ mod tests {
         let mut bad = spec(0.0);
         bad.modes[0].when = vec!["hh >= 20000".into()];
         let e = validate(&bad, &["time".into(), "h".into()]).unwrap_err();
-        assert_eq!((e.0, e.1), (0, 0));
+        assert_eq!(e.0, Place::Mode(0, 0));
         assert!(
-            e.2.contains("`hh` is not a time-series column (did you mean h?)"),
+            e.1.contains("`hh` is not a time-series column (did you mean h?)"),
             "{}",
-            e.2
+            e.1
         );
         let e = classify(&bad, &series(&[1.0, 2.0])).unwrap_err();
         assert!(e.contains("hh"), "{e}");
+        let mut bad = spec(0.0);
+        bad.events.insert("low_level".into(), "hh <= 100".into());
+        let e = validate(&bad, &["time".into(), "h".into()]).unwrap_err();
+        assert_eq!(e.0, Place::Event("low_level".into()));
+    }
+
+    /// An event is each instant its condition becomes true, at the linear zero of `g` between
+    /// two rows (rows every 600 s): h falls through 19,000 m between 20,000 and 18,000, halfway,
+    /// and again after a climb back; being true at the start is not an event, and a row that is
+    /// not finite is skipped.
+    #[test]
+    fn events_are_the_instants_a_condition_becomes_true() {
+        let mut with = spec(0.0);
+        with.events.insert("below".into(), "h <= 19000".into());
+        with.events.insert("above".into(), "h >= 25000".into());
+        let s = series(&[18e3, 20e3, 18e3, f64::NAN, 21e3, 17e3]);
+        let e = events(&with, &s).unwrap();
+        // below: true at the start (no event), false at 600, true at 900; the NaN row is
+        // skipped, so the fall from 21,000 m at 2,400 s to 17,000 m at 3,000 s crosses at 2,700
+        assert_eq!(e["below"], vec![900.0, 2700.0]);
+        assert!(e["above"].is_empty());
     }
 }

@@ -240,16 +240,20 @@ impl Problem {
                 .timeseries
                 .as_ref()
                 .map(|ts| flight_modes::classify(fm, ts));
-            let value = match modes {
-                Some(Ok(stretches)) => {
+            let events = report
+                .timeseries
+                .as_ref()
+                .map(|ts| flight_modes::events(fm, ts));
+            let value = match (modes, events) {
+                (Some(Ok(stretches)), Some(Ok(events))) => {
                     let mut hours = indexmap::IndexMap::<String, f64>::new();
                     for s in &stretches {
                         *hours.entry(s.name.clone()).or_default() += s.hours;
                     }
-                    serde_json::json!({ "stretches": stretches, "hours": hours })
+                    serde_json::json!({ "stretches": stretches, "hours": hours, "events": events })
                 }
-                Some(Err(e)) => serde_json::json!({ "error": e }),
-                None => serde_json::json!({ "error": "the run has no time series" }),
+                (Some(Err(e)), _) | (_, Some(Err(e))) => serde_json::json!({ "error": e }),
+                _ => serde_json::json!({ "error": "the run has no time series" }),
             };
             if !report.metrics.is_object() {
                 report.metrics = serde_json::json!({});
@@ -297,9 +301,13 @@ fn check_flight_modes(
     let Some(fm) = &spec.flight_modes else {
         return Ok(());
     };
-    flight_modes::validate(fm, &series_columns(spec, layout)).map_err(|(m, c, message)| {
+    flight_modes::validate(fm, &series_columns(spec, layout)).map_err(|(place, message)| {
+        let path = match place {
+            flight_modes::Place::Mode(m, c) => format!("flight_modes.modes[{m}].when[{c}]"),
+            flight_modes::Place::Event(name) => format!("flight_modes.events.{name}"),
+        };
         SetupError::Invalid {
-            location: map.locate(&format!("flight_modes.modes[{m}].when[{c}]")),
+            location: map.locate(&path),
             component: None,
             message,
         }

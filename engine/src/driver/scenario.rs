@@ -276,8 +276,15 @@ impl ResultPath {
         let mut x = numbers(&value)
             .ok_or_else(|| format!("`{}` reduces something that is not numbers", self.text))?;
         for &reduction in self.reductions.iter().rev() {
+            // an empty list (an event that never happened) has no first, last, extreme or
+            // mean: NaN, null in the report, as a number never computed
             if x.is_empty() && !matches!(reduction, Reduction::Len | Reduction::Finite) {
-                return Err(format!("`{}` reduces an empty list", self.text));
+                x = vec![if reduction == Reduction::Sum {
+                    0.0
+                } else {
+                    f64::NAN
+                }];
+                continue;
             }
             x = match reduction {
                 Reduction::Finite => x.into_iter().filter(|v| v.is_finite()).collect(),
@@ -490,6 +497,19 @@ mod tests {
         same(read_gap("finite(metrics.v)"), serde_json::json!([1.0, 5.0]));
         same(read_gap("len(finite(metrics.v))"), serde_json::json!(2.0));
         same(read_gap("last(finite(metrics.v))"), serde_json::json!(5.0));
+        // an event that never happened: its first instant is not known (null), its count 0
+        let none = serde_json::json!({ "metrics": { "events": { "empty": [] } } });
+        let read_none = |t: &str| parse_result(t).unwrap().read(&none, None).unwrap();
+        assert_eq!(read_none("first(metrics.events.empty)"), Value::Null);
+        assert_eq!(read_none("max(metrics.events.empty)"), Value::Null);
+        same(
+            read_none("len(metrics.events.empty)"),
+            serde_json::json!(0.0),
+        );
+        same(
+            read_none("sum(metrics.events.empty)"),
+            serde_json::json!(0.0),
+        );
         let e = parse_result("metrics.alpah")
             .unwrap()
             .read(&report, None)

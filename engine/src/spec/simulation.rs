@@ -162,6 +162,11 @@ pub struct FlightModesSpec {
     /// Shortest stretch kept, s (a phugoid's flicker between climb and descent is not a mode).
     #[serde(default)]
     pub min_duration: f64,
+    /// Named events over the time series' columns (`battery_empty: "E_batt <= 0"`): each is
+    /// reported at every instant it becomes true, between two rows by linear interpolation,
+    /// as a simulation reports its events.
+    #[serde(default)]
+    pub events: IndexMap<String, String>,
 }
 
 /// One flight mode: its name and when a node is in it.
