@@ -20,7 +20,7 @@ quantities:
   day_s: 86400.0               # the flown day, from sunrise, at the files' 15 s steps
   # the path's transcription: Radau collocation of `order` on `elements` elements in each 15 s
   # step, the controls held across the step. At order 3 the flown path leaves its bounds
-  # between the nodes (the flight-path angle by up to 12 degrees, h_min by 21 m, in the
+  # between the nodes (the flight-path angle to 17 degrees against 5, h_min by 21 m, in the
   # restarted replay's 150 s windows) and the replay corrects the day's energy by 0.2-0.8 %.
   # Order 4 (`--set quantities.order=4`) cut sweep 1's worst excursions by about half, at 2.9
   # times the path's cost (README, "Bounds between the nodes")
