@@ -484,6 +484,30 @@ mod combined {
             .as_array()
             .is_some_and(|s| !s.is_empty()));
         assert_eq!(m["flown_until_s"].as_f64().unwrap(), 26160.0 + 1500.0);
+        // the replay's check of the bounds between the nodes reaches the sweep's quantities:
+        // times outside are counted (never negative), and the largest excursion of h is at
+        // least the margin it had at some node (finite)
+        for name in [
+            "gamma_outside_s",
+            "h_outside_s",
+            "radius_outside_s",
+            "P_total_outside_s",
+        ] {
+            let t = m[name]
+                .as_f64()
+                .unwrap_or_else(|| panic!("{name}: {}", m[name]));
+            assert!((0.0..=1500.0).contains(&t), "{name} = {t}");
+        }
+        assert!(m["h_excursion_m"].as_f64().is_some_and(f64::is_finite));
+        // 25 minutes after sunrise no battery has run out: the events are empty, and the
+        // endurance figures are not known (null) rather than an error
+        let events = &m["scenarios"]["path"]["flight_modes"]["events"];
+        assert_eq!(events["battery_empty"], serde_json::json!([]), "{events}");
+        assert!(
+            m["battery_lasts_longer_h"].is_null(),
+            "{}",
+            m["battery_lasts_longer_h"]
+        );
         assert!(ts.columns.iter().any(|c| c == "E_batt") && ts.rows.len() > 100);
         assert_eq!(m["CT_table"].as_array().unwrap().len(), 29);
         // the figures' data: every sweep's path (Fig. 7), the final design's bins (Fig. 2) and
