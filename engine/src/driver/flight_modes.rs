@@ -116,9 +116,7 @@ pub fn events(
                 continue;
             }
             if let Some((t0, g0)) = previous {
-                if g0 < 0.0 && g >= 0.0 {
-                    times.push(t0 + (t - t0) * g0 / (g0 - g));
-                }
+                times.extend(super::simulate::condition::crossing(t0, g0, t, g));
             }
             previous = Some((t, g));
         }

@@ -135,11 +135,18 @@ pub fn replay(
     } else {
         0
     };
-    let part = |range: std::ops::Range<usize>| {
-        march(
-            &spec, source, registry, &settings, schedule, solve, step, range, restarts, bounds,
-        )
+    let flight = Flight {
+        spec: &spec,
+        source,
+        registry,
+        settings: &settings,
+        schedule,
+        solve,
+        step,
+        restarts,
+        bounds,
     };
+    let part = |range: std::ops::Range<usize>| march(&flight, range);
     if middle == 0 || middle >= steps {
         return part(0..steps);
     }
@@ -171,21 +178,35 @@ pub fn replay(
     Ok(out)
 }
 
-/// Replays steps `range`: from the phase's initial state when the range starts at
-/// 0 (recording that start), otherwise from the restart states at its first boundary.
-#[allow(clippy::too_many_arguments)]
-fn march(
-    spec: &ProblemSpec,
-    source: &SourceMap,
-    registry: &Registry,
-    settings: &SimulateDriverSpec,
-    schedule: &IndexMap<String, Vec<f64>>,
-    solve: &[(String, String, Vec<f64>)],
+/// What every part of a replay flies: the replay's spec (its point model and mode), the
+/// integrator's settings, and [`replay`]'s arguments.
+struct Flight<'a> {
+    spec: &'a ProblemSpec,
+    source: &'a SourceMap,
+    registry: &'a Registry,
+    settings: &'a SimulateDriverSpec,
+    schedule: &'a IndexMap<String, Vec<f64>>,
+    solve: &'a [(String, String, Vec<f64>)],
+    /// A control step, s.
     step: f64,
-    range: std::ops::Range<usize>,
-    restarts: Option<Restarts>,
-    bounds: &[Bound],
-) -> Result<Replayed, String> {
+    restarts: Option<Restarts<'a>>,
+    bounds: &'a [Bound],
+}
+
+/// Replays steps `range` of `flight`: from the phase's initial state when the range starts at
+/// 0 (recording that start), otherwise from the restart states at its first boundary.
+fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, String> {
+    let Flight {
+        spec,
+        source,
+        registry,
+        settings,
+        schedule,
+        solve,
+        step,
+        restarts,
+        bounds,
+    } = *flight;
     let mut problem =
         Problem::from_spec(spec.clone(), source.clone(), registry).map_err(|e| e.to_string())?;
     let mut plan = problem

@@ -123,12 +123,19 @@ pub struct Excursion {
 }
 
 impl Excursion {
+    /// Keeps excursion `e` of `value` at `t` if it is the largest yet.
+    fn consider(&mut self, e: f64, value: f64, t: f64) {
+        if e > self.worst || self.worst_at.is_none() {
+            self.worst = e;
+            self.worst_value = value;
+            self.worst_at = Some(t);
+        }
+    }
+
     /// Adds `later`, a replay of later steps.
     pub fn merge(&mut self, later: &Excursion) {
-        if later.worst_at.is_some() && (later.worst > self.worst || self.worst_at.is_none()) {
-            self.worst = later.worst;
-            self.worst_value = later.worst_value;
-            self.worst_at = later.worst_at;
+        if let Some(t) = later.worst_at {
+            self.consider(later.worst, later.worst_value, t);
         }
         self.first_outside_at = self.first_outside_at.or(later.first_outside_at);
         self.time_outside += later.time_outside;
@@ -138,17 +145,17 @@ impl Excursion {
 
 /// The bounds of a replay and what it saw of them.
 #[derive(Clone, Debug)]
-pub struct BoundWatch {
-    bounds: Vec<Bound>,
+pub struct BoundWatch<'a> {
+    bounds: &'a [Bound],
     /// Each bound's variable in the point model's values, if it has it (scalar only).
     at: Vec<Option<usize>>,
     /// What was seen, per bound.
     pub seen: Vec<Excursion>,
 }
 
-impl BoundWatch {
+impl<'a> BoundWatch<'a> {
     /// Resolves `bounds` on the point model `core`.
-    pub fn new(bounds: &[Bound], core: &ModelCore) -> Self {
+    pub fn new(bounds: &'a [Bound], core: &ModelCore) -> Self {
         let at: Vec<Option<usize>> = bounds
             .iter()
             .map(|b| {
@@ -165,11 +172,7 @@ impl BoundWatch {
                 ..Default::default()
             })
             .collect();
-        Self {
-            bounds: bounds.to_vec(),
-            at,
-            seen,
-        }
+        Self { bounds, at, seen }
     }
 
     /// Checks every bound on the model as settled at time `t`, the end of a sub-step of `h`.
@@ -178,11 +181,7 @@ impl BoundWatch {
             let Some(g) = *at else { continue };
             let value = core.values[g];
             let e = b.excursion(value);
-            if e > seen.worst || seen.worst_at.is_none() {
-                seen.worst = e;
-                seen.worst_value = value;
-                seen.worst_at = Some(t);
-            }
+            seen.consider(e, value, t);
             if e > b.tolerance {
                 seen.time_outside += h;
                 seen.first_outside_at.get_or_insert(t);
@@ -199,33 +198,20 @@ pub fn report(bounds: &[Bound], seen: &[Excursion]) -> serde_json::Value {
     let mut path = serde_json::Map::new();
     for (b, s) in bounds.iter().zip(seen) {
         let finite = |v: f64| v.is_finite().then_some(v);
-        let entry = if s.checked {
-            json!({
-                "lower": finite(b.lower),
-                "upper": finite(b.upper),
-                "tolerance": b.tolerance,
-                "worst_excursion": finite(s.worst),
-                "worst_value": finite(s.worst_value),
-                "worst_at_s": s.worst_at,
-                "first_outside_s": s.first_outside_at,
-                "time_outside_s": s.time_outside,
-                "held": s.first_outside_at.is_none(),
-            })
-        } else {
-            // every figure a caller may read is there, as null
-            json!({
-                "lower": finite(b.lower),
-                "upper": finite(b.upper),
-                "tolerance": b.tolerance,
-                "worst_excursion": null,
-                "worst_value": null,
-                "worst_at_s": null,
-                "first_outside_s": null,
-                "time_outside_s": null,
-                "held": null,
-                "checked": false,
-            })
-        };
+        // an unchecked bound has every figure a caller may read, as null
+        let seen = |v: Option<f64>| v.filter(|_| s.checked);
+        let entry = json!({
+            "lower": finite(b.lower),
+            "upper": finite(b.upper),
+            "tolerance": b.tolerance,
+            "worst_excursion": seen(finite(s.worst)),
+            "worst_value": seen(finite(s.worst_value)),
+            "worst_at_s": seen(s.worst_at),
+            "first_outside_s": seen(s.first_outside_at),
+            "time_outside_s": seen(Some(s.time_outside)),
+            "held": s.checked.then_some(s.first_outside_at.is_none()),
+            "checked": s.checked,
+        });
         match b.kind {
             BoundKind::State => states.insert(b.name.clone(), entry),
             BoundKind::PathConstraint => path.insert(b.name.clone(), entry),

@@ -29,6 +29,12 @@ pub(crate) fn comparison(text: &str) -> Result<Expression, String> {
     Expression::parse(&formula).map_err(|e| format!("`{text}`: {e}"))
 }
 
+/// Where a condition's `g` becomes true between `(t0, g0)` and `(t1, g1)`: from below zero to
+/// zero or above, at the linear interpolation of its zero (`None` when it does not).
+pub(crate) fn crossing(t0: f64, g0: f64, t1: f64, g1: f64) -> Option<f64> {
+    (g0 < 0.0 && g1 >= 0.0).then(|| t0 + (t1 - t0) * g0 / (g0 - g1))
+}
+
 /// A compiled condition.
 #[derive(Clone, Debug)]
 pub struct Condition {

@@ -445,9 +445,9 @@ impl<'a> Marcher<'a> {
     /// model is settled at the piece's end).
     fn record_events(&mut self, t: f64, piece: f64, e0: &[f64]) {
         let e1 = self.event_values();
-        for (k, (a, b)) in e0.iter().zip(&e1).enumerate() {
-            if *a < 0.0 && *b >= 0.0 {
-                self.events.push((k, t + piece * a / (a - b)));
+        for (k, (&a, &b)) in e0.iter().zip(&e1).enumerate() {
+            if let Some(at) = super::condition::crossing(t, a, t + piece, b) {
+                self.events.push((k, at));
             }
         }
     }

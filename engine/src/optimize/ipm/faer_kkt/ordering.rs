@@ -164,8 +164,9 @@ const SEPARATOR_AT_MOST: f64 = 0.05;
 
 /// One level of nested dissection: a separator from the middle of a breadth-first level
 /// structure rooted at a pseudo-peripheral node, then AMD's order of the whole graph with the
-/// separator made a clique, rearranged as one side, the other, and the separator. The two sides become independent subtrees of the elimination tree, which two
-/// threads factor at once (`subtrees`). On a collocation horizon the levels run along time and
+/// separator made a clique, rearranged as one side, the other, and the separator. The two
+/// sides become independent subtrees of the elimination tree, which two threads factor at
+/// once (`subtrees`). On a collocation horizon the levels run along time and
 /// a middle level is a handful of one node's variables, so the fill hardly grows. `None` when
 /// the graph is small, or no level is a small enough separator (a variable coupled to every
 /// node, as a free final time is, leaves only wide levels).
