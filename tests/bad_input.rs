@@ -275,3 +275,58 @@ flight_modes:
         "{e}"
     );
 }
+
+/// The replay's tracking autopilot names its place when a gain reads a variable the phase does
+/// not have, when it tracks a control that is not held or that the replay already solves for,
+/// and when its limits are reversed.
+#[test]
+fn a_tracking_law_on_unknown_names_says_where() {
+    let file = |replay: &str| {
+        format!(
+            "name: t
+phase:
+  transcription: {{ type: trapezoidal, segments: 2 }}
+  duration: 2.0
+  components:
+    - {{ name: dynamics, type: expr, options: {{ exprs: [\"xdot = u - v\", \"y = 2*x\"] }} }}
+  states:
+    x: {{ rate: xdot, initial: 0.0 }}
+  controls:
+    u: {{ hold: true, lower: -1.0, upper: 1.0 }}
+    v: {{ lower: 0.0, upper: 0.0 }}
+  objective: {{ final: x }}
+driver:
+  type: receding_horizon
+  horizon: 2
+  keep: 2
+  shift: 2
+  replay: {replay}
+"
+        )
+    };
+    let e = err(&file("{ track: { u: { gains: { xx: 1.0 } } } }"));
+    assert!(e.contains("test.yaml:18"), "{e}");
+    assert!(
+        e.contains("`xx` is not a state or variable of the phase (did you mean `x`"),
+        "{e}"
+    );
+    // an output is a variable a gain may read
+    assert!(common::from_text(&file("{ track: { u: { gains: { y: 1.0 } } } }")).is_ok());
+    let e = err(&file("{ track: { uu: { gains: { x: 1.0 } } } }"));
+    assert!(
+        e.contains("`uu` is not a control of the phase (did you mean `u`"),
+        "{e}"
+    );
+    let e = err(&file("{ track: { v: { gains: { x: 1.0 } } } }"));
+    assert!(e.contains("`v` is not held"), "{e}");
+    let e = err(&file(
+        "{ solve: { y: u }, track: { u: { gains: { x: 1.0 } } } }",
+    ));
+    assert!(e.contains("cannot also be tracked"), "{e}");
+    let e = err(&file(
+        "{ track: { u: { gains: { x: 1.0 }, lower: 0.5, upper: 0.2 } } }",
+    ));
+    assert!(e.contains("lower 0.5 > upper 0.2"), "{e}");
+    let e = err(&file("{ solve: { yy: u } }"));
+    assert!(e.contains("`yy` is not a state or variable"), "{e}");
+}

@@ -637,3 +637,87 @@ optimizer: { type: ipm, tolerance: 1.0e-10 }
         assert!((a - b).abs() < 1e-6, "step {k}: {a} against {b}");
     }
 }
+
+/// The replay's tracking autopilot flies the plan. With x' = u − x, x(0) = 0 and u held at
+/// its optimum 1, one trapezoidal step of 1 s plans x(t) = 2t/3, and open loop the flight
+/// ends at 1 − 1/e, 0.0345 short of the plan's 2/3. Flying x = 2t/3 exactly needs u = (2 + 2t)/3,
+/// a correction of (2t − 1)/3: up to 1/3 in size, RMS √(1/27) = 0.19245. With a gain of 1000
+/// the autopilot holds x to the plan within about (1/3)/1001 and applies that correction to
+/// within two thousandths (it applies 1000/1001 of it, 1/1001 s late); a gain of 500 on the output y = 2x is the same law. An upper limit of
+/// 1.2 cuts the correction at 0.2, where (2t − 1)/3 > 0.2: over t > 0.8, 0.2 s (the largest
+/// correction is still the uncut −1/3 at the start).
+#[test]
+fn the_tracking_autopilot_flies_the_plan() {
+    let text = r#"
+name: lag
+phase:
+  transcription: { type: trapezoidal, segments: 1 }
+  duration: 1.0
+  components:
+    - name: dynamics
+      type: expr
+      options: { exprs: ["xdot = u - x", "y = 2*x", "cost = (u - 1)^2"] }
+  states:
+    x: { rate: xdot, initial: 0.0, guess: [0.0, 0.6] }
+  controls:
+    u: { hold: true, lower: -5.0, upper: 5.0, guess: [0.5] }
+  objective: { integral: cost }
+driver: { type: receding_horizon, horizon: 1, keep: 1, shift: 1, replay: { substeps: 2000 } }
+optimizer: { type: ipm, tolerance: 1.0e-12 }
+"#;
+    let registry = solstice_components::registry();
+    let run = |replay: &str| {
+        let text = text.replace("replay: { substeps: 2000 }", replay);
+        let mut p =
+            solstice_engine::driver::Problem::from_text("lag.yaml", &text, &[], &registry).unwrap();
+        let r = p.run(&Default::default());
+        assert_eq!(r.status, "converged", "{}", r.message);
+        r.metrics["replay"].clone()
+    };
+    let open = run("replay: { substeps: 2000 }");
+    let x = &open["states"]["x"];
+    assert!(
+        (x["collocation"].as_f64().unwrap() - 2.0 / 3.0).abs() < 1e-9,
+        "{x}"
+    );
+    let open_difference = x["difference"].as_f64().unwrap();
+    let expected = (1.0 - (-1.0f64).exp()) - 2.0 / 3.0;
+    assert!((open_difference - expected).abs() < 1e-9, "{x}");
+    assert_eq!(open["tracking"], serde_json::json!({}));
+    assert!(open.get("tracked").is_none());
+
+    let rms = (1.0f64 / 27.0).sqrt();
+    for law in ["{ gains: { x: 1000.0 } }", "{ gains: { y: 500.0 } }"] {
+        let both = run(&format!(
+            "replay: {{ substeps: 2000, track: {{ u: {law} }} }}"
+        ));
+        // the open-loop check stays where it was, the tracked flight beside it
+        assert_eq!(
+            both["states"]["x"]["difference"],
+            open["states"]["x"]["difference"]
+        );
+        let tracked = &both["tracked"];
+        let d = tracked["states"]["x"]["difference"].as_f64().unwrap();
+        assert!(d.abs() < 4e-4 && d.abs() > 1e-5, "{law}: {d}");
+        let u = &tracked["tracking"]["u"];
+        let max = u["max_abs_correction"].as_f64().unwrap();
+        assert!((max - 1.0 / 3.0).abs() < 2e-3, "{u}");
+        assert!(
+            (u["rms_correction"].as_f64().unwrap() - rms).abs() < 1e-3,
+            "{u}"
+        );
+        assert_eq!(u["saturated_s"], 0.0, "{u}");
+        assert!((u["flown_s"].as_f64().unwrap() - 1.0).abs() < 1e-9, "{u}");
+    }
+
+    let limited =
+        run("replay: { substeps: 2000, track: { u: { gains: { x: 1000.0 }, upper: 1.2 } } }");
+    let u = &limited["tracked"]["tracking"]["u"];
+    // its start lags by the loop's 1 ms time constant, where the wanted correction moves on
+    assert!(
+        (u["max_abs_correction"].as_f64().unwrap() - 1.0 / 3.0).abs() < 5e-3,
+        "{u}"
+    );
+    let saturated = u["saturated_s"].as_f64().unwrap();
+    assert!((saturated - 0.2).abs() < 5e-3, "{u}");
+}

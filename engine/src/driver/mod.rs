@@ -14,6 +14,8 @@ mod nested;
 mod receding;
 pub mod replay;
 pub mod replay_bounds;
+pub mod replay_check;
+pub mod replay_tracking;
 mod report;
 pub mod scenario;
 mod simulate;
@@ -139,6 +141,7 @@ impl Problem {
         };
         check_plots(&spec, phase.as_ref(), &source)?;
         check_flight_modes(&spec, phase.as_ref(), &source)?;
+        check_replay(&original, &model.core, &source)?;
         let simulation = match &original.simulation {
             Some(_) => Some(SimulationPlan::resolve(&original, registry, &source)?),
             None => None,
@@ -312,6 +315,111 @@ fn check_flight_modes(
             message,
         }
     })
+}
+
+/// Checks that the replay's solved and tracked controls are the phase's held controls, and
+/// that each output it follows and each variable a tracking gain reads is in the model.
+fn check_replay(
+    spec: &ProblemSpec,
+    core: &crate::model::ModelCore,
+    map: &SourceMap,
+) -> Result<(), SetupError> {
+    let (DriverSpec::RecedingHorizon(rh), Some(phase)) = (&spec.driver, &spec.phase) else {
+        return Ok(());
+    };
+    let Some(replay) = &rh.replay else {
+        return Ok(());
+    };
+    let invalid = |path: String, message: String| SetupError::Invalid {
+        location: map.locate(&path),
+        component: None,
+        message,
+    };
+    let controls: Vec<&str> = phase.controls.keys().map(String::as_str).collect();
+    let known = |name: &str| phase.states.contains_key(name) || core.resolve(name).is_ok();
+    let unknown = |name: &str, what: &str, path: String| {
+        let names = phase
+            .states
+            .keys()
+            .map(String::as_str)
+            .chain(core.sources.iter().map(|s| s.name.as_str()));
+        invalid(
+            path,
+            format!(
+                "{what}; `{name}` is not a state or variable of the phase{}",
+                crate::error::did_you_mean(&crate::error::suggest(name, names))
+            ),
+        )
+    };
+    let control = |name: &str, path: String| {
+        if !phase.controls.contains_key(name) {
+            return Err(invalid(
+                path,
+                format!(
+                    "`{name}` is not a control of the phase{}",
+                    crate::error::did_you_mean(&crate::error::suggest(
+                        name,
+                        controls.iter().copied()
+                    ))
+                ),
+            ));
+        }
+        if !phase.controls[name].hold {
+            return Err(invalid(
+                path,
+                format!("the replay needs held controls; `{name}` is not held (`hold: true`)"),
+            ));
+        }
+        Ok(())
+    };
+    for (output, name) in &replay.solve {
+        let path = format!("driver.replay.solve.{output}");
+        if !known(output) {
+            return Err(unknown(
+                output,
+                "the replay follows an output of the phase",
+                path,
+            ));
+        }
+        control(name, path)?;
+    }
+    for (name, law) in &replay.track {
+        let here = format!("driver.replay.track.{name}");
+        control(name, here.clone())?;
+        if replay.solve.values().any(|c| c == name) {
+            return Err(invalid(
+                here,
+                format!(
+                    "`{name}` is solved for by `driver.replay.solve`; it cannot also be tracked"
+                ),
+            ));
+        }
+        if let (Some(lower), Some(upper)) = (law.lower, law.upper) {
+            if lower > upper {
+                return Err(invalid(
+                    format!("{here}.lower"),
+                    format!("the tracking limits are inconsistent: lower {lower} > upper {upper}"),
+                ));
+            }
+        }
+        for (state, gain) in &law.gains {
+            let path = format!("{here}.gains.{state}");
+            if !known(state) {
+                return Err(unknown(
+                    state,
+                    "a tracking gain reads a state or an output",
+                    path,
+                ));
+            }
+            if !gain.is_finite() {
+                return Err(invalid(
+                    path,
+                    format!("a gain must be finite, found {gain}"),
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Whether the problem's time series comes from a nested problem file (a scenario).

@@ -6,10 +6,12 @@
 //! that looks better than it flies. Replaying the same piecewise-constant controls with a fine
 //! integrator (RK4 at `substeps` per step) gives the trajectory those controls really fly; the
 //! difference at the end (of the battery's energy, say) is the transcription's error, reported
-//! beside the collocation's figure. The replay is open loop: on an unstable mode the
-//! difference grows, and it is reported, not corrected.
+//! beside the collocation's figure. The replay is open loop unless a tracking autopilot is
+//! given ([`super::replay_tracking`]): on an unstable mode the open-loop difference grows, and
+//! it is reported, not corrected.
 
 use super::replay_bounds::{Bound, BoundWatch, Excursion};
+use super::replay_tracking::{correct, Corrections, Tracking};
 use super::simulate::march::{Interrupt, Marcher};
 use super::Problem;
 use crate::registry::Registry;
@@ -37,6 +39,8 @@ pub struct Replayed {
     pub restarts: Vec<usize>,
     /// What the replay saw of each bound it was given, checked at every sub-step's end.
     pub excursions: Vec<Excursion>,
+    /// What the tracking autopilot added to each of its controls, by law.
+    pub corrections: Vec<Corrections>,
 }
 
 /// Where a replay starts again: every `every` steps, from `states` (each state's values at
@@ -55,7 +59,8 @@ pub struct Restarts<'a> {
 /// output, the control solved so that the output follows its values (one per step), and those
 /// values (a battery's power left free so that the surplus follows the optimum's, say).
 /// With `restarts`, the states are set back to the given ones at every `every`-th boundary.
-/// Each of `bounds` is checked at the end of every sub-step ([`Replayed::excursions`]).
+/// Each of `bounds` is checked at the end of every sub-step ([`Replayed::excursions`]). With
+/// `tracking`, its laws correct their controls at every sub-step ([`Replayed::corrections`]).
 #[allow(clippy::too_many_arguments)]
 pub fn replay(
     spec: &ProblemSpec,
@@ -66,6 +71,7 @@ pub fn replay(
     substeps: usize,
     restarts: Option<Restarts>,
     bounds: &[Bound],
+    tracking: Option<&Tracking>,
 ) -> Result<Replayed, String> {
     let phase = spec.phase.as_ref().ok_or("no phase to replay")?;
     let DurationSpec::Fixed(duration) = phase.duration else {
@@ -145,6 +151,7 @@ pub fn replay(
         step,
         restarts,
         bounds,
+        tracking,
     };
     let part = |range: std::ops::Range<usize>| march(&flight, range);
     if middle == 0 || middle >= steps {
@@ -175,6 +182,9 @@ pub fn replay(
     for (seen, later) in out.excursions.iter_mut().zip(&second.excursions) {
         seen.merge(later);
     }
+    for (seen, later) in out.corrections.iter_mut().zip(&second.corrections) {
+        seen.merge(later);
+    }
     Ok(out)
 }
 
@@ -191,6 +201,16 @@ struct Flight<'a> {
     step: f64,
     restarts: Option<Restarts<'a>>,
     bounds: &'a [Bound],
+    tracking: Option<&'a Tracking<'a>>,
+}
+
+/// Where a tracking gain reads the flown value of its variable.
+#[derive(Clone, Copy, Debug)]
+enum Flown {
+    /// A state, by its index in the integration.
+    State(usize),
+    /// A scalar of the point model, by its global index.
+    Value(usize),
 }
 
 /// Replays steps `range` of `flight`: from the phase's initial state when the range starts at
@@ -206,6 +226,7 @@ fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, Str
         step,
         restarts,
         bounds,
+        tracking,
     } = *flight;
     let mut problem =
         Problem::from_spec(spec.clone(), source.clone(), registry).map_err(|e| e.to_string())?;
@@ -236,6 +257,31 @@ fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, Str
         restart_at(&mut s, r, range.start);
         out.restarts.push(range.start);
     }
+    // each law's control among the plan's, and where each gain reads its flown value: a state
+    // of the integration, or a scalar of the point model (left settled at the sub-step's start)
+    let mut laws: Vec<(usize, &super::replay_tracking::Law, Vec<Flown>)> = Vec::new();
+    for law in tracking.map_or(&[][..], |t| &t.laws[..]) {
+        let c = plan
+            .controls
+            .iter()
+            .position(|c| c.name == law.control)
+            .ok_or_else(|| format!("the replay cannot track `{}`: it is not held", law.control))?;
+        let core = &plan.model.core;
+        let mut reads = Vec::new();
+        for (name, _) in &law.gains {
+            reads.push(match state_names.iter().position(|n| n == name) {
+                Some(k) => Flown::State(k),
+                None => {
+                    let r = core.resolve(name).map_err(|_| {
+                        format!("the replay's point model has no `{name}` to track")
+                    })?;
+                    Flown::Value(core.global_range(&r).start)
+                }
+            });
+        }
+        laws.push((c, law, reads));
+    }
+    out.corrections = vec![Corrections::default(); laws.len()];
     let mut watch = BoundWatch::new(bounds, &plan.model.core);
     let mut marcher = Marcher::new(&mut plan, settings);
     let record = |marcher: &Marcher, out: &mut Replayed, t: f64| {
@@ -280,6 +326,22 @@ fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, Str
         let h = step / settings.substeps as f64;
         for i in 0..settings.substeps {
             let t = start + h * i as f64;
+            if let Some(track) = tracking {
+                let tau = i as f64 / settings.substeps as f64;
+                for (seen, (c, law, reads)) in out.corrections.iter_mut().zip(&laws) {
+                    let values = &marcher.plan().model.core.values;
+                    let departure = |g: usize| {
+                        let flown = match reads[g] {
+                            Flown::State(at) => s[at],
+                            Flown::Value(at) => values[at],
+                        };
+                        Some(track.planned(&law.gains[g].0, k, tau)? - flown)
+                    };
+                    let (value, delta, cut) = correct(law, columns[*c][k], departure);
+                    marcher.hold(*c, value);
+                    seen.record(delta, cut, h);
+                }
+            }
             s = marcher.advance(t, &s, h).map_err(|e| failure(t, e))?;
             watch.observe(&marcher.plan().model.core, t + h, h);
         }

@@ -289,6 +289,28 @@ pub struct ReplaySpec {
     /// windows' end differences.
     #[serde(default)]
     pub restart_every: Option<usize>,
+    /// A tracking autopilot flying the plan, by held control. At every sub-step a tracked
+    /// control is its planned step value plus `Σ gain·(planned state − flown state)`, within
+    /// its bounds, with the planned states read off the collocation's polynomial. Empty, the
+    /// replay is open loop. `metrics.replay.tracking` reports each control's corrections.
+    #[serde(default)]
+    pub track: indexmap::IndexMap<String, TrackSpec>,
+}
+
+/// One control's tracking law in the replay.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TrackSpec {
+    /// Each state's gain, in the control's units per the state's: `{gamma: 0.3}` on `alpha`
+    /// pitches up when the flown flight-path angle falls below the plan's.
+    pub gains: indexmap::IndexMap<String, f64>,
+    /// A limit of the corrected control tighter than its bound (an angle of attack that keeps
+    /// CL on its path bound, say); the control's own bound otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower: Option<f64>,
+    /// See `lower`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub upper: Option<f64>,
 }
 
 fn default_replay_substeps() -> usize {

@@ -15,7 +15,7 @@ pub use decomposition::{AtcElementSpec, AtcSpec, SubproblemSpec};
 pub use driver::{
     AtcDriverSpec, DriverSpec, ExplicitOutputs, GaussSeidelDriverSpec, HorizonTail,
     HorizonWarmStart, Integrator, MonolithicStart, OptimizerSpec, RecedingHorizonSpec, ReplaySpec,
-    SimulateDriverSpec, TotalsMode,
+    SimulateDriverSpec, TotalsMode, TrackSpec,
 };
 pub use phase::{
     guess_values, ControlSpec, DurationSpec, Guess, ParameterSpec, PhaseObjective, PhaseSpec,
