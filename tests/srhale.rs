@@ -460,8 +460,8 @@ mod combined {
         let of_day = m["replay_error_percent"].as_f64().unwrap();
         assert!((of_day - 100.0 * difference / 3.6e6 / solar).abs() < 1e-9);
         // the figure quoted is the one that flies: the collocation's last node (the time
-        // series' E_total) corrected by the replay, and the gains follow it; the
-        // collocation's own figures are kept beside them
+        // series' E_total) corrected by the tracked replay, and the gains follow it; the
+        // open-loop replay's and the collocation's own figures are kept beside them
         let ts = r.timeseries.as_ref().unwrap();
         let e_total = ts.columns.iter().position(|c| c == "E_total").unwrap();
         let last = ts
@@ -472,7 +472,15 @@ mod combined {
             .find(|v| v.is_finite());
         let collocation = m["collocation_end_of_day_energy_kwh"].as_f64().unwrap();
         assert!((collocation - last.unwrap() / 3.6e6).abs() < 1e-9);
-        assert!((path - (collocation + difference / 3.6e6)).abs() < 1e-9);
+        let tracked = m["tracked_energy_difference_j"].as_f64().unwrap();
+        assert!((path - (collocation + tracked / 3.6e6)).abs() < 1e-9);
+        let open_loop = m["open_loop_end_of_day_energy_kwh"].as_f64().unwrap();
+        assert!((open_loop - (collocation + difference / 3.6e6)).abs() < 1e-9);
+        let open_gain = m["open_loop_energy_gain_percent"].as_f64().unwrap();
+        assert!((open_gain - 100.0 * (open_loop - base) / capacity).abs() < 1e-9);
+        // the autopilot corrected its controls, by a fraction of a degree of alpha
+        let alpha = m["tracked_alpha_correction_rad"].as_f64().unwrap();
+        assert!(alpha > 0.0 && alpha < 0.02, "{alpha} rad");
         let collocation_gain = m["collocation_energy_gain_percent"].as_f64().unwrap();
         assert!((collocation_gain - 100.0 * (collocation - base) / capacity).abs() < 1e-9);
         let collocation_combined = m["collocation_combined_gain_percent"].as_f64().unwrap();
@@ -492,6 +500,9 @@ mod combined {
             "h_outside_s",
             "radius_outside_s",
             "P_total_outside_s",
+            "tracked_gamma_outside_s",
+            "tracked_h_outside_s",
+            "tracked_radius_outside_s",
         ] {
             let t = m[name]
                 .as_f64()

@@ -59,6 +59,8 @@ driver:
       100*(end_of_day_energy_kwh - first_baseline_end_of_day_energy_kwh)/battery_capacity_kwh
     flight_time_gain_h: >-
       (end_of_day_energy_kwh - first_baseline_end_of_day_energy_kwh)/(night_power_w/1000)
+    open_loop_combined_gain_percent: >-
+      100*(open_loop_end_of_day_energy_kwh - first_baseline_end_of_day_energy_kwh)/battery_capacity_kwh
     collocation_combined_gain_percent: >-
       100*(collocation_end_of_day_energy_kwh - first_baseline_end_of_day_energy_kwh)/battery_capacity_kwh
     battery_mass_kg: battery_mass
@@ -158,6 +160,9 @@ subproblems:
       # the last window's own end difference
       replayed_energy_difference_j: metrics.replay.outputs.E_total.accumulated_difference
       last_window_energy_difference_j: metrics.replay.outputs.E_total.difference
+      # the same windows flown by the autopilot that tracks the plan (path_day.yaml's
+      # driver.replay.track), its corrections' energy included
+      tracked_energy_difference_j: metrics.replay.tracked.outputs.E_total.accumulated_difference
       # the panels' mean power over the nodes, for the day's collected energy
       mean_solar_w: "mean(finite(timeseries.P_solar))"
       min_battery_j: "min(finite(timeseries.E_batt))"
@@ -178,16 +183,29 @@ subproblems:
       radius2_excursion_km2: metrics.replay.bounds.path_constraints.radius2.worst_excursion
       P_total_outside_s: metrics.replay.bounds.path_constraints.P_total.time_outside_s
       CL_outside_s: metrics.replay.bounds.path_constraints.CL.time_outside_s
+      # the same, flown tracked, and the autopilot's largest corrections
+      tracked_gamma_outside_s: metrics.replay.tracked.bounds.states.gamma.time_outside_s
+      tracked_gamma_excursion_rad: metrics.replay.tracked.bounds.states.gamma.worst_excursion
+      tracked_h_outside_s: metrics.replay.tracked.bounds.states.h.time_outside_s
+      tracked_h_excursion_m: metrics.replay.tracked.bounds.states.h.worst_excursion
+      tracked_radius_outside_s: metrics.replay.tracked.bounds.path_constraints.radius2.time_outside_s
+      tracked_radius2_excursion_km2: metrics.replay.tracked.bounds.path_constraints.radius2.worst_excursion
+      tracked_CL_outside_s: metrics.replay.tracked.bounds.path_constraints.CL.time_outside_s
+      tracked_torque_outside_s: metrics.replay.tracked.bounds.path_constraints.torque.time_outside_s
+      tracked_alpha_correction_rad: metrics.replay.tracked.tracking.alpha.max_abs_correction
+      tracked_omega_correction_rad_s: metrics.replay.tracked.tracking.omega.max_abs_correction
       # the motor's peaks over the flown day, against the ratings the design sized it for
       peak_current_a: "max(finite(timeseries.current))"
       peak_motor_power_w: "max(finite(timeseries.P_motor))"
     derived:
       # the figure quoted is the one that flies (the issue's rule): the collocation's end of
-      # day corrected by the restarted RK4 replay's summed window differences. The one-element
-      # Radau step is 15 s, about the phugoid's period, and its optimum can lean on the
-      # transcription's error; the collocation's own figure is kept beside it
+      # day corrected by the tracked RK4 replay's summed window differences, the flight an
+      # autopilot makes of the plan within its bounds. The one-element Radau step is 15 s,
+      # about the phugoid's period: flown open loop, its controls swing the flight-path angle
+      # past its bound, and that flight's figure is kept beside it, as is the collocation's
       collocation_end_of_day_energy_kwh: "end_of_day_energy_j/3.6e6"
-      end_of_day_energy_kwh: "(end_of_day_energy_j + replayed_energy_difference_j)/3.6e6"
+      end_of_day_energy_kwh: "(end_of_day_energy_j + tracked_energy_difference_j)/3.6e6"
+      open_loop_end_of_day_energy_kwh: "(end_of_day_energy_j + replayed_energy_difference_j)/3.6e6"
       min_battery_kwh: "min_battery_j/3.6e6"
       # above 1: the path flies the motor past what its mass was sized for (the design sizes
       # it at the kept bins' peak; the path has no rating constraint, as in the paper)
@@ -199,6 +217,7 @@ subproblems:
       # against the battery's capacity
       replay_error_percent: "100*replayed_energy_difference_j/3.6e6/solar_energy_kwh"
       replay_error_of_capacity_percent: "100*replayed_energy_difference_j/3.6e6/battery_capacity_kwh"
+      tracked_replay_error_percent: "100*tracked_energy_difference_j/3.6e6/solar_energy_kwh"
   - name: baseline
     problem: baseline_day.yaml
     set:
@@ -221,6 +240,8 @@ subproblems:
     derived:
       energy_gain_percent: >-
         100*(end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/battery_capacity_kwh
+      open_loop_energy_gain_percent: >-
+        100*(open_loop_end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/battery_capacity_kwh
       collocation_energy_gain_percent: >-
         100*(collocation_end_of_day_energy_kwh - baseline_end_of_day_energy_kwh)/battery_capacity_kwh
       # endurance: how long before the next sunrise each battery runs out, and how much later

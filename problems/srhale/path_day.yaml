@@ -114,13 +114,32 @@ flight_modes:
 # battery takes whatever the replayed flight really needs), started again from the
 # collocation's states every 10 steps (a horizon's kept part: open loop over the day, the
 # heading drifts by a radian and the panels then face the sun differently);
-# metrics.replay has the differences, accumulated_difference the windows' sum
+# metrics.replay has the differences, accumulated_difference the windows' sum.
+# The same windows are flown again by an autopilot that tracks the plan (metrics.replay.tracked),
+# as an aircraft flies a planned path: open loop, the 15 s steps leave the phugoid unresolved
+# and the flight-path angle swings past its bound. Gains from the night orbit's linearization
+# (V = 30 m/s, q·S/(m·V) ≈ 1.5 /s per rad of alpha, g/V ≈ 0.33 /s per rad of bank, 2.1 N of
+# thrust per rad/s of omega on 373 kg):
+# - alpha on gamma 0.33: the flight-path angle's error closed in about 2 s;
+# - alpha on h 5.5e-4 per m: a height error closed in about 20 s, through gamma;
+# - omega on V 8: a speed error closed in about 20 s;
+# - phi on psi 0.6: a heading error closed in about 5 s.
+# alpha is kept at 3.926 deg or less, where CL reaches its 1.1 bound. The position is not
+# tracked (the plan turns both ways, so no one gain on the radius holds it); the restarts every
+# 10 steps, as the receding horizon plans again from where the aircraft is, bound its drift
 driver:
   type: receding_horizon
   horizon: 75
   keep: 10
   shift: 10
-  replay: { substeps: 20, solve: { P_total: P_battery }, restart_every: 10 }
+  replay:
+    substeps: 20
+    solve: { P_total: P_battery }
+    restart_every: 10
+    track:
+      alpha: { gains: { gamma: 0.33, h: 5.5e-4 }, upper: 0.068527 }
+      omega: { gains: { V: 8.0 } }
+      phi: { gains: { psi: 0.6 } }
 # the adaptive barrier (IPOPT's quality function) halves the iterations of warm-started horizons
 # here: 1,203 against 2,480 over the first 56 minutes (16 horizons), 15.5 s against 28 s
 optimizer: { type: ipm, tolerance: 1.0e-8, max_iterations: 500, mu_strategy: adaptive }
