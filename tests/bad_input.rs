@@ -327,6 +327,14 @@ driver:
         "{ track: { u: { gains: { x: 1.0 }, lower: 0.5, upper: 0.2 } } }",
     ));
     assert!(e.contains("lower 0.5 > upper 0.2"), "{e}");
+    let e = err(&file(
+        "{ track: { u: { gains: { x: 1.0 }, protect: { ww: { lower: 0.0 } } } } }",
+    ));
+    assert!(e.contains("`ww` is not a state or variable"), "{e}");
+    let e = err(&file(
+        "{ track: { u: { gains: { x: 1.0 }, protect: { y: { lower: 1.0, upper: 0.0 } } } } }",
+    ));
+    assert!(e.contains("the envelope is inconsistent"), "{e}");
     let e = err(&file("{ solve: { yy: u } }"));
     assert!(e.contains("`yy` is not a state or variable"), "{e}");
 }

@@ -645,7 +645,8 @@ optimizer: { type: ipm, tolerance: 1.0e-10 }
 /// the autopilot holds x to the plan within about (1/3)/1001 and applies that correction to
 /// within two thousandths (it applies 1000/1001 of it, 1/1001 s late); a gain of 500 on the output y = 2x is the same law. An upper limit of
 /// 1.2 cuts the correction at 0.2, where (2t − 1)/3 > 0.2: over t > 0.8, 0.2 s (the largest
-/// correction is still the uncut −1/3 at the start).
+/// correction is still the uncut −1/3 at the start); envelope protection on an output w = u
+/// cuts it the same.
 #[test]
 fn the_tracking_autopilot_flies_the_plan() {
     let text = r#"
@@ -656,7 +657,7 @@ phase:
   components:
     - name: dynamics
       type: expr
-      options: { exprs: ["xdot = u - x", "y = 2*x", "cost = (u - 1)^2"] }
+      options: { exprs: ["xdot = u - x", "y = 2*x", "cost = (u - 1)^2", "w = u"] }
   states:
     x: { rate: xdot, initial: 0.0, guess: [0.0, 0.6] }
   controls:
@@ -710,14 +711,29 @@ optimizer: { type: ipm, tolerance: 1.0e-12 }
         assert!((u["flown_s"].as_f64().unwrap() - 1.0).abs() < 1e-9, "{u}");
     }
 
-    let limited =
-        run("replay: { substeps: 2000, track: { u: { gains: { x: 1000.0 }, upper: 1.2 } } }");
-    let u = &limited["tracked"]["tracking"]["u"];
-    // its start lags by the loop's 1 ms time constant, where the wanted correction moves on
-    assert!(
-        (u["max_abs_correction"].as_f64().unwrap() - 1.0 / 3.0).abs() < 5e-3,
-        "{u}"
-    );
-    let saturated = u["saturated_s"].as_f64().unwrap();
-    assert!((saturated - 0.2).abs() < 5e-3, "{u}");
+    let mut limits = Vec::new();
+    // the same cut by envelope protection on the output w = u, bisected on the correction
+    for law in [
+        "{ gains: { x: 1000.0 }, upper: 1.2 }",
+        "{ gains: { x: 1000.0 }, protect: { w: { upper: 1.2 } } }",
+    ] {
+        let limited = run(&format!(
+            "replay: {{ substeps: 2000, track: {{ u: {law} }} }}"
+        ));
+        let u = &limited["tracked"]["tracking"]["u"];
+        // its start lags by the loop's 1 ms time constant, where the wanted correction moves on
+        assert!(
+            (u["max_abs_correction"].as_f64().unwrap() - 1.0 / 3.0).abs() < 5e-3,
+            "{u}"
+        );
+        let saturated = u["saturated_s"].as_f64().unwrap();
+        assert!((saturated - 0.2).abs() < 5e-3, "{law}: {u}");
+        let end = limited["tracked"]["states"]["x"]["replayed"]
+            .as_f64()
+            .unwrap();
+        limits.push(end);
+    }
+    // both fly the same: x ends short of the plan by what the cut correction could not add
+    assert!((limits[0] - limits[1]).abs() < 1e-6, "{limits:?}");
+    assert!(limits[0] < 2.0 / 3.0 - 1e-3, "{limits:?}");
 }

@@ -124,7 +124,8 @@ flight_modes:
 # - alpha on h 5.5e-4 per m: a height error closed in about 20 s, through gamma;
 # - omega on V 8: a speed error closed in about 20 s;
 # - phi on psi 0.6: a heading error closed in about 5 s.
-# alpha is kept at 3.926 deg or less, where CL reaches its 1.1 bound. The position is not
+# Envelope protection cuts a correction back where it would take CL past its 1.1 bound or slow
+# the propeller into windmilling (torque below 0). The position is not
 # tracked (the plan turns both ways, so no one gain on the radius holds it); the restarts every
 # 10 steps, as the receding horizon plans again from where the aircraft is, bound its drift
 driver:
@@ -137,8 +138,8 @@ driver:
     solve: { P_total: P_battery }
     restart_every: 10
     track:
-      alpha: { gains: { gamma: 0.33, h: 5.5e-4 }, upper: 0.068527 }
-      omega: { gains: { V: 8.0 } }
+      alpha: { gains: { gamma: 0.33, h: 5.5e-4 }, protect: { CL: { upper: 1.1 } } }
+      omega: { gains: { V: 8.0 }, protect: { torque: { lower: 0.0 } } }
       phi: { gains: { psi: 0.6 } }
 # the adaptive barrier (IPOPT's quality function) halves the iterations of warm-started horizons
 # here: 1,203 against 2,480 over the first 56 minutes (16 horizons), 15.5 s against 28 s

@@ -402,6 +402,24 @@ fn check_replay(
                 ));
             }
         }
+        for (output, e) in &law.protect {
+            let path = format!("{here}.protect.{output}");
+            if !known(output) {
+                return Err(unknown(
+                    output,
+                    "envelope protection keeps an output in bounds",
+                    path,
+                ));
+            }
+            if let (Some(lower), Some(upper)) = (e.lower, e.upper) {
+                if lower > upper {
+                    return Err(invalid(
+                        path,
+                        format!("the envelope is inconsistent: lower {lower} > upper {upper}"),
+                    ));
+                }
+            }
+        }
         for (state, gain) in &law.gains {
             let path = format!("{here}.gains.{state}");
             if !known(state) {

@@ -259,7 +259,7 @@ fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, Str
     }
     // each law's control among the plan's, and where each gain reads its flown value: a state
     // of the integration, or a scalar of the point model (left settled at the sub-step's start)
-    let mut laws: Vec<(usize, &super::replay_tracking::Law, Vec<Flown>)> = Vec::new();
+    let mut laws: Vec<(usize, &super::replay_tracking::Law, Vec<Flown>, Vec<usize>)> = Vec::new();
     for law in tracking.map_or(&[][..], |t| &t.laws[..]) {
         let c = plan
             .controls
@@ -279,7 +279,15 @@ fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, Str
                 }
             });
         }
-        laws.push((c, law, reads));
+        // the outputs the law's envelope protection keeps in bounds, by global index
+        let mut guards = Vec::new();
+        for (name, _, _) in &law.protect {
+            let r = core
+                .resolve(name)
+                .map_err(|_| format!("the replay's point model has no `{name}` to protect"))?;
+            guards.push(core.global_range(&r).start);
+        }
+        laws.push((c, law, reads, guards));
     }
     out.corrections = vec![Corrections::default(); laws.len()];
     let mut watch = BoundWatch::new(bounds, &plan.model.core);
@@ -328,7 +336,7 @@ fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, Str
             let t = start + h * i as f64;
             if let Some(track) = tracking {
                 let tau = i as f64 / settings.substeps as f64;
-                for (seen, (c, law, reads)) in out.corrections.iter_mut().zip(&laws) {
+                for (seen, (c, law, reads, guards)) in out.corrections.iter_mut().zip(&laws) {
                     let values = &marcher.plan().model.core.values;
                     let departure = |g: usize| {
                         let flown = match reads[g] {
@@ -337,8 +345,41 @@ fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, Str
                         };
                         Some(track.planned(&law.gains[g].0, k, tau)? - flown)
                     };
-                    let (value, delta, cut) = correct(law, columns[*c][k], departure);
+                    let planned = columns[*c][k];
+                    let (value, mut delta, mut cut) = correct(law, planned, departure);
                     marcher.hold(*c, value);
+                    if !guards.is_empty() && delta != 0.0 {
+                        let protection = |e: String| {
+                            format!("the replay's envelope protection failed at t = {t:.1} s: {e}")
+                        };
+                        let inside = |marcher: &mut Marcher, value: f64| {
+                            marcher.hold(*c, value);
+                            marcher.settle(t, &s).map_err(protection)?;
+                            let v = &marcher.plan().model.core.values;
+                            let holds = law
+                                .protect
+                                .iter()
+                                .zip(guards)
+                                .all(|((_, lo, hi), &g)| v[g] >= *lo && v[g] <= *hi);
+                            Ok::<bool, String>(holds)
+                        };
+                        if !inside(&mut marcher, value)? {
+                            // the largest part of the correction that keeps the envelope, the
+                            // planned value (none of it) taken as inside
+                            let (mut kept, mut over) = (0.0, 1.0);
+                            for _ in 0..30 {
+                                let mid = 0.5 * (kept + over);
+                                if inside(&mut marcher, planned + mid * delta)? {
+                                    kept = mid;
+                                } else {
+                                    over = mid;
+                                }
+                            }
+                            delta *= kept;
+                            cut = true;
+                            marcher.hold(*c, planned + delta);
+                        }
+                    }
                     seen.record(delta, cut, h);
                 }
             }

@@ -256,6 +256,17 @@ fn tracking_laws(
                     .copied()
                     .unwrap_or(f64::INFINITY)
                     .min(law.upper.unwrap_or(f64::INFINITY)),
+                protect: law
+                    .protect
+                    .iter()
+                    .map(|(output, e)| {
+                        (
+                            output.clone(),
+                            e.lower.unwrap_or(f64::NEG_INFINITY),
+                            e.upper.unwrap_or(f64::INFINITY),
+                        )
+                    })
+                    .collect(),
             })
         })
         .collect()

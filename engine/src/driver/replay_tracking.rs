@@ -11,6 +11,10 @@
 //! reported beside what the flight then did: the corrections' largest and RMS size, and the
 //! time spent on a bound.
 //!
+//! Envelope protection keeps chosen outputs within bounds (CL on its limit, a propeller
+//! that must not windmill): where the corrected control would take one outside, the
+//! correction is cut back, by bisection on its size, until it holds.
+//!
 //! The law is linear state feedback with fixed gains, which the problem file gives, as
 //! OpenMDAO/Dymos users write a simulation's controller by hand. A gain schedule or an LQR
 //! design from the model's Jacobian would fit a wider envelope; fixed gains keep the replay
@@ -32,6 +36,8 @@ pub struct Law {
     pub lower: f64,
     /// See `lower`.
     pub upper: f64,
+    /// Outputs the correction keeps within bounds: `(name, lower, upper)`.
+    pub protect: Vec<(String, f64, f64)>,
 }
 
 /// The plan the autopilot follows: the collocation's states at every node, and where the
@@ -264,6 +270,7 @@ mod tests {
             gains: vec![("gamma".into(), 0.5), ("h".into(), 1e-3)],
             lower: -0.1,
             upper: 0.1,
+            protect: Vec::new(),
         };
         let dep = |d_gamma: f64, d_h: f64| move |g: usize| [d_gamma, d_h].get(g).copied();
         let (v, d, cut) = correct(&law, 0.05, dep(0.02, 10.0));

@@ -311,6 +311,23 @@ pub struct TrackSpec {
     /// See `lower`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub upper: Option<f64>,
+    /// Envelope protection: outputs of the phase the correction must keep within bounds
+    /// (`{torque: {lower: 0}}`: the propeller is not slowed into windmilling). Where the
+    /// corrected control would take one outside, the correction is cut back until it holds.
+    #[serde(default, skip_serializing_if = "indexmap::IndexMap::is_empty")]
+    pub protect: indexmap::IndexMap<String, EnvelopeSpec>,
+}
+
+/// The bounds an output keeps under a tracking law's correction.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EnvelopeSpec {
+    /// Lower bound.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower: Option<f64>,
+    /// Upper bound.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub upper: Option<f64>,
 }
 
 fn default_replay_substeps() -> usize {

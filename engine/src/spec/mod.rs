@@ -13,7 +13,7 @@ mod values;
 pub use coupling::{BlockSolverSpec, CouplingSpec, GaussSeidelSpec, JacobiSpec, NewtonSpec};
 pub use decomposition::{AtcElementSpec, AtcSpec, SubproblemSpec};
 pub use driver::{
-    AtcDriverSpec, DriverSpec, ExplicitOutputs, GaussSeidelDriverSpec, HorizonTail,
+    AtcDriverSpec, DriverSpec, EnvelopeSpec, ExplicitOutputs, GaussSeidelDriverSpec, HorizonTail,
     HorizonWarmStart, Integrator, MonolithicStart, OptimizerSpec, RecedingHorizonSpec, ReplaySpec,
     SimulateDriverSpec, TotalsMode, TrackSpec,
 };
