@@ -217,3 +217,69 @@ fn a_step_sets_the_segment_count_from_the_duration() {
     .unwrap_or_default();
     assert!(e.contains("needs a fixed duration"), "{e}");
 }
+
+/// `bound_points` holds a state's collocation polynomial within its bounds between the nodes.
+/// The minimum-time double integrator (x' = v, v' = u, |u| ≤ 1, from rest at 0 to rest at 1)
+/// with v ≤ 0.3 accelerates to the cap, coasts and brakes: t_f = 0.6 + 0.91/0.3 = 3.6333 s.
+/// Radau 3 on 20 elements keeps v ≤ 0.3 at its nodes, but the cubic through the nodes of the
+/// element where v reaches the cap swings past it. With three points inside each element it
+/// keeps the cap there too (`v_between`), swings less, and the time can only grow.
+#[test]
+fn bound_points_keep_the_polynomial_inside_a_state_bound() {
+    use solstice_engine::phase::transcription::{interior_points, radau};
+    let text = "name: capped_double_integrator
+phase:
+  transcription: { type: radau, segments: 20, order: 3 }
+  duration: { lower: 1.0, upper: 10.0, initial: 4.0 }
+  components:
+    - { name: eom, type: expr, options: { exprs: [\"xdot = v\", \"vdot = u\"] } }
+  states:
+    x: { rate: xdot, initial: 0.0, final: 1.0, guess: [0.0, 1.0] }
+    v: { rate: vdot, initial: 0.0, final: 0.0, upper: 0.3, guess: [0.2] }
+  controls:
+    u: { lower: -1.0, upper: 1.0, guess: [0.0] }
+  objective: { final: time }
+driver: { type: monolithic, initialize: defaults }
+optimizer: { type: ipm, tolerance: 1.0e-9 }
+";
+    let run = |text: &str| {
+        let mut p = common::from_text(text).unwrap();
+        let r = p.run(&Default::default());
+        assert_eq!(r.status, "converged", "{}", r.message);
+        let (cols, rows) = p.timeseries().map(|t| (t.columns, t.rows)).unwrap();
+        let iv = cols.iter().position(|c| c == "v").unwrap();
+        let v: Vec<f64> = rows.iter().map(|row| row[iv]).collect();
+        (r.objective.unwrap().value, v, r.constraints)
+    };
+    // the cubics at 19 points inside each element
+    let fine = interior_points(&radau(20, 3).tau, 3, 19);
+    let peak = |v: &[f64]| {
+        let mut y = vec![0.0; fine.nrows];
+        fine.apply(v, &mut y);
+        y.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+    };
+    let (free_tf, free_v, _) = run(text);
+    assert!((free_tf - 3.6333).abs() < 2e-3, "t_f = {free_tf}");
+    assert!(free_v.iter().all(|&x| x <= 0.3 + 1e-7));
+    let swing = peak(&free_v);
+    assert!(swing > 0.31, "the cubic peaks at {swing}");
+
+    let (tf, v, constraints) = run(&text.replace("upper: 0.3,", "upper: 0.3, bound_points: 3,"));
+    let between = &constraints["v_between"];
+    assert_eq!(between.value.len(), 60);
+    assert!(between.satisfied, "{between:?}");
+    assert!(
+        between.value.iter().all(|&x| x <= 0.3 + 1e-7),
+        "{between:?}"
+    );
+    let held = peak(&v);
+    assert!(held - 0.3 < 0.5 * (swing - 0.3), "{held} against {swing}");
+    assert!(
+        tf >= free_tf - 1e-9 && tf < free_tf + 0.01,
+        "{tf} against {free_tf}"
+    );
+    // a state with no bounds has none to keep
+    let e = phase_error("x: { rate: xdot,", "x: { bound_points: 2, rate: xdot,");
+    assert!(e.contains("no bounds to keep between the nodes"), "{e}");
+    assert!(e.contains("test.yaml:22"), "{e}");
+}

@@ -258,6 +258,7 @@ impl ExplicitComponent for Hold {
 
 /// Registers the phase's components.
 pub fn register(registry: &mut Registry) {
+    super::between::register(registry);
     registry.register_explicit(
         "phase.hold",
         "a control held constant over each segment of a phase",

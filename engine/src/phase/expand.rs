@@ -97,6 +97,50 @@ fn bounds_check(
     Ok(())
 }
 
+/// Adds `phase.between` for state `name` and the constraint that its collocation polynomial
+/// keeps the state's bounds at `bound_points` points inside each element.
+fn between(
+    spec: &mut ProblemSpec,
+    map: &SourceMap,
+    transcription: &TranscriptionSpec,
+    tau: &[f64],
+    name: &str,
+    s: &crate::spec::StateSpec,
+) -> Result<(), SetupError> {
+    if s.lower.is_none() && s.upper.is_none() {
+        return Err(bad(
+            map,
+            &format!("phase.states.{name}.bound_points"),
+            format!("state `{name}` has no bounds to keep between the nodes"),
+        ));
+    }
+    // the node intervals of one element polynomial
+    let block = match *transcription {
+        TranscriptionSpec::Trapezoidal { .. } => 1,
+        TranscriptionSpec::HermiteSimpson { .. } => 2,
+        TranscriptionSpec::Radau { order, .. } => order,
+    };
+    let rows = transcription::interior_points(tau, block, s.bound_points);
+    spec.components.push(ComponentSpec {
+        name: format!("phase_between_{name}"),
+        kind: "phase.between".into(),
+        options: json!({ "state": name, "units": s.units, "rows": rows }),
+        promotes: vec!["*".into()],
+        nodes: None,
+        origin: Some("phase".into()),
+    });
+    spec.constraints.insert(
+        format!("{name}_between"),
+        ConstraintSpec {
+            lower: s.lower.map(Values::One),
+            upper: s.upper.map(Values::One),
+            reference: s.reference.map(Values::One),
+            ..Default::default()
+        },
+    );
+    Ok(())
+}
+
 /// Expands the problem's phase (if any) in place; returns the phase's layout.
 pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLayout>, SetupError> {
     let Some(phase) = spec.phase.take() else {
@@ -254,6 +298,9 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
                 ..Default::default()
             },
         );
+        if s.bound_points > 0 {
+            between(spec, map, &phase.transcription, &g.tau, name, s)?;
+        }
         columns.push(name.clone());
         rates.push((name.clone(), s.rate.clone()));
     }

@@ -6,6 +6,7 @@
 //! boundary constraints, and the objective. The result is solved like any other problem; the
 //! `monolithic` driver with `ipm` gets exact sparse Jacobians and Hessians of all of it.
 
+mod between;
 mod builtins;
 mod expand;
 pub mod transcription;

@@ -214,6 +214,33 @@ fn lagrange_integral(pts: &[f64], r: usize) -> f64 {
         .sum()
 }
 
+/// The interpolation rows at `points` equally spaced points inside each element of a grid
+/// with node times `tau`, whose elements are `block` node intervals long: row `e·points + p`
+/// gives the element polynomial's value at its `(p + 1)/(points + 1)` (a Lagrange basis over
+/// the element's `block + 1` nodes).
+pub fn interior_points(tau: &[f64], block: usize, points: usize) -> Coo {
+    let block = block.max(1);
+    let elements = (tau.len().saturating_sub(1)) / block;
+    let mut m = Coo::new(elements * points, tau.len());
+    for e in 0..elements {
+        let nodes = &tau[e * block..=e * block + block];
+        let (start, end) = (nodes[0], nodes[block]);
+        for p in 0..points {
+            let x = start + (end - start) * (p + 1) as f64 / (points + 1) as f64;
+            for (r, &tr) in nodes.iter().enumerate() {
+                let mut basis = 1.0;
+                for (q, &tq) in nodes.iter().enumerate() {
+                    if q != r {
+                        basis *= (x - tq) / (tr - tq);
+                    }
+                }
+                m.push(e * points + p, e * block + r, basis);
+            }
+        }
+    }
+    m
+}
+
 /// Radau collocation of degree `order` on `segments` equal elements (`segments·order + 1` nodes).
 pub fn radau(segments: usize, order: usize) -> Grid {
     let c = radau_points(order);
@@ -248,6 +275,23 @@ pub fn radau(segments: usize, order: usize) -> Grid {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn interior_points_interpolate_each_element_polynomial() {
+        // Radau 3 on two elements reproduces a cubic at every interior point
+        let g = radau(2, 3);
+        let f = |t: f64| 2.0 - t + 3.0 * t * t - 4.0 * t.powi(3);
+        let m = interior_points(&g.tau, 3, 3);
+        assert_eq!((m.nrows, m.ncols), (6, 7));
+        let x: Vec<f64> = g.tau.iter().map(|&t| f(t)).collect();
+        let mut y = vec![0.0; 6];
+        m.apply(&x, &mut y);
+        for (row, v) in y.iter().enumerate() {
+            let (e, p) = (row / 3, row % 3);
+            let t = 0.5 * (e as f64 + (p + 1) as f64 / 4.0);
+            assert!((v - f(t)).abs() < 1e-12, "{row}: {v} against {}", f(t));
+        }
+    }
 
     #[test]
     fn radau_points_match_the_published_values() {

@@ -230,6 +230,16 @@ pub struct StateSpec {
     /// Scaling reference (the state's typical magnitude).
     #[serde(default, rename = "ref")]
     pub reference: Option<f64>,
+    /// Points inside each collocation element, equally spaced, where the state's collocation
+    /// polynomial must keep its bounds as well as at the nodes (0, the default: the nodes
+    /// only). A cubic through four nodes can swing past a bound between them; these are
+    /// linear constraints on the nodes' states, `{state}_between`.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub bound_points: usize,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// A control.
