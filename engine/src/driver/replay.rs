@@ -11,7 +11,7 @@
 //! it is reported, not corrected.
 
 use super::replay_bounds::{Bound, BoundWatch, Excursion};
-use super::replay_tracking::{correct, Corrections, Tracking};
+use super::replay_tracking::{Corrections, Pilot, Tracking};
 use super::simulate::march::{Interrupt, Marcher};
 use super::Problem;
 use crate::registry::Registry;
@@ -204,15 +204,6 @@ struct Flight<'a> {
     tracking: Option<&'a Tracking<'a>>,
 }
 
-/// Where a tracking gain reads the flown value of its variable.
-#[derive(Clone, Copy, Debug)]
-enum Flown {
-    /// A state, by its index in the integration.
-    State(usize),
-    /// A scalar of the point model, by its global index.
-    Value(usize),
-}
-
 /// Replays steps `range` of `flight`: from the phase's initial state when the range starts at
 /// 0 (recording that start), otherwise from the restart states at its first boundary.
 fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, String> {
@@ -257,39 +248,10 @@ fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, Str
         restart_at(&mut s, r, range.start);
         out.restarts.push(range.start);
     }
-    // each law's control among the plan's, and where each gain reads its flown value: a state
-    // of the integration, or a scalar of the point model (left settled at the sub-step's start)
-    let mut laws: Vec<(usize, &super::replay_tracking::Law, Vec<Flown>, Vec<usize>)> = Vec::new();
-    for law in tracking.map_or(&[][..], |t| &t.laws[..]) {
-        let c = plan
-            .controls
-            .iter()
-            .position(|c| c.name == law.control)
-            .ok_or_else(|| format!("the replay cannot track `{}`: it is not held", law.control))?;
-        let core = &plan.model.core;
-        let mut reads = Vec::new();
-        for (name, _) in &law.gains {
-            reads.push(match state_names.iter().position(|n| n == name) {
-                Some(k) => Flown::State(k),
-                None => {
-                    let r = core.resolve(name).map_err(|_| {
-                        format!("the replay's point model has no `{name}` to track")
-                    })?;
-                    Flown::Value(core.global_range(&r).start)
-                }
-            });
-        }
-        // the outputs the law's envelope protection keeps in bounds, by global index
-        let mut guards = Vec::new();
-        for (name, _, _) in &law.protect {
-            let r = core
-                .resolve(name)
-                .map_err(|_| format!("the replay's point model has no `{name}` to protect"))?;
-            guards.push(core.global_range(&r).start);
-        }
-        laws.push((c, law, reads, guards));
-    }
-    out.corrections = vec![Corrections::default(); laws.len()];
+    let controls: Vec<&str> = plan.controls.iter().map(|c| c.name.as_str()).collect();
+    let mut pilot = tracking
+        .map(|t| Pilot::new(t, &controls, &state_names, &plan.model.core))
+        .transpose()?;
     let mut watch = BoundWatch::new(bounds, &plan.model.core);
     let mut marcher = Marcher::new(&mut plan, settings);
     let record = |marcher: &Marcher, out: &mut Replayed, t: f64| {
@@ -334,54 +296,9 @@ fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, Str
         let h = step / settings.substeps as f64;
         for i in 0..settings.substeps {
             let t = start + h * i as f64;
-            if let Some(track) = tracking {
+            if let Some(pilot) = pilot.as_mut() {
                 let tau = i as f64 / settings.substeps as f64;
-                for (seen, (c, law, reads, guards)) in out.corrections.iter_mut().zip(&laws) {
-                    let values = &marcher.plan().model.core.values;
-                    let departure = |g: usize| {
-                        let flown = match reads[g] {
-                            Flown::State(at) => s[at],
-                            Flown::Value(at) => values[at],
-                        };
-                        Some(track.planned(&law.gains[g].0, k, tau)? - flown)
-                    };
-                    let planned = columns[*c][k];
-                    let (value, mut delta, mut cut) = correct(law, planned, departure);
-                    marcher.hold(*c, value);
-                    if !guards.is_empty() && delta != 0.0 {
-                        let protection = |e: String| {
-                            format!("the replay's envelope protection failed at t = {t:.1} s: {e}")
-                        };
-                        let inside = |marcher: &mut Marcher, value: f64| {
-                            marcher.hold(*c, value);
-                            marcher.settle(t, &s).map_err(protection)?;
-                            let v = &marcher.plan().model.core.values;
-                            let holds = law
-                                .protect
-                                .iter()
-                                .zip(guards)
-                                .all(|((_, lo, hi), &g)| v[g] >= *lo && v[g] <= *hi);
-                            Ok::<bool, String>(holds)
-                        };
-                        if !inside(&mut marcher, value)? {
-                            // the largest part of the correction that keeps the envelope, the
-                            // planned value (none of it) taken as inside
-                            let (mut kept, mut over) = (0.0, 1.0);
-                            for _ in 0..30 {
-                                let mid = 0.5 * (kept + over);
-                                if inside(&mut marcher, planned + mid * delta)? {
-                                    kept = mid;
-                                } else {
-                                    over = mid;
-                                }
-                            }
-                            delta *= kept;
-                            cut = true;
-                            marcher.hold(*c, planned + delta);
-                        }
-                    }
-                    seen.record(delta, cut, h);
-                }
+                pilot.steer(&mut marcher, &columns, (k, tau), (t, &s), h)?;
             }
             s = marcher.advance(t, &s, h).map_err(|e| failure(t, e))?;
             watch.observe(&marcher.plan().model.core, t + h, h);
@@ -398,5 +315,6 @@ fn march(flight: &Flight, range: std::ops::Range<usize>) -> Result<Replayed, Str
         }
     }
     out.excursions = watch.seen;
+    out.corrections = pilot.map(|p| p.corrections).unwrap_or_default();
     Ok(out)
 }

@@ -20,6 +20,8 @@
 //! design from the model's Jacobian would fit a wider envelope; fixed gains keep the replay
 //! a check that reads off the file.
 
+use super::simulate::march::Marcher;
+use crate::model::ModelCore;
 use crate::spec::TranscriptionSpec;
 use indexmap::IndexMap;
 use serde_json::json;
@@ -74,6 +76,150 @@ impl Tracking<'_> {
         let values = column.get(step * per + first..=step * per + first + self.block)?;
         Some(lagrange(points, values, tau))
     }
+}
+
+/// Where a tracking gain reads the flown value of its variable.
+#[derive(Clone, Copy, Debug)]
+enum Flown {
+    /// A state, by its index in the integration.
+    State(usize),
+    /// A scalar of the point model, by its global index.
+    Value(usize),
+}
+
+/// One law bound to the replay's point model.
+#[derive(Clone, Debug)]
+struct BoundLaw<'a> {
+    law: &'a Law,
+    /// The control's index among the simulation's controls.
+    control: usize,
+    /// Where each gain reads its flown value.
+    reads: Vec<Flown>,
+    /// The global index of each protected output.
+    guards: Vec<usize>,
+}
+
+/// The autopilot of one replay: its laws bound to the point model, and what they added.
+#[derive(Clone, Debug)]
+pub struct Pilot<'a> {
+    plan: &'a Tracking<'a>,
+    laws: Vec<BoundLaw<'a>>,
+    /// What each law added to its control so far.
+    pub corrections: Vec<Corrections>,
+}
+
+impl<'a> Pilot<'a> {
+    /// Binds `plan`'s laws to a point model with these controls and states (by name) and
+    /// this core: each gain reads a state of the integration, else a scalar of the model.
+    pub fn new(
+        plan: &'a Tracking<'a>,
+        controls: &[&str],
+        states: &[String],
+        core: &ModelCore,
+    ) -> Result<Self, String> {
+        let scalar = |name: &str, what: &str| {
+            core.resolve(name)
+                .map(|r| core.global_range(&r).start)
+                .map_err(|_| format!("the replay's point model has no `{name}` to {what}"))
+        };
+        let mut laws = Vec::new();
+        for law in &plan.laws {
+            let control = controls
+                .iter()
+                .position(|c| *c == law.control)
+                .ok_or_else(|| {
+                    format!("the replay cannot track `{}`: it is not held", law.control)
+                })?;
+            let mut reads = Vec::new();
+            for (name, _) in &law.gains {
+                reads.push(match states.iter().position(|n| n == name) {
+                    Some(k) => Flown::State(k),
+                    None => Flown::Value(scalar(name, "track")?),
+                });
+            }
+            let guards = law
+                .protect
+                .iter()
+                .map(|(name, _, _)| scalar(name, "protect"))
+                .collect::<Result<_, _>>()?;
+            laws.push(BoundLaw {
+                law,
+                control,
+                reads,
+                guards,
+            });
+        }
+        let corrections = vec![Corrections::default(); laws.len()];
+        Ok(Self {
+            plan,
+            laws,
+            corrections,
+        })
+    }
+
+    /// Sets every tracked control for the sub-step of `h` seconds that starts at fraction
+    /// `tau` of step `k`, at time `t` and states `s`: its planned value (`planned[control][k]`)
+    /// corrected by its law, cut back where it would leave the law's envelope.
+    pub fn steer(
+        &mut self,
+        marcher: &mut Marcher,
+        planned: &[Vec<f64>],
+        (k, tau): (usize, f64),
+        (t, s): (f64, &[f64]),
+        h: f64,
+    ) -> Result<(), String> {
+        for (seen, b) in self.corrections.iter_mut().zip(&self.laws) {
+            let values = &marcher.plan().model.core.values;
+            let departure = |g: usize| {
+                let flown = match b.reads[g] {
+                    Flown::State(at) => s[at],
+                    Flown::Value(at) => values[at],
+                };
+                Some(self.plan.planned(&b.law.gains[g].0, k, tau)? - flown)
+            };
+            let planned = planned[b.control][k];
+            let (value, mut delta, mut cut) = correct(b.law, planned, departure);
+            marcher.hold(b.control, value);
+            if !b.guards.is_empty() && delta != 0.0 && !inside(marcher, b, value, (t, s))? {
+                // the largest part of the correction that keeps the envelope, the planned
+                // value (none of it) taken as inside
+                let (mut kept, mut over) = (0.0, 1.0);
+                for _ in 0..30 {
+                    let mid = 0.5 * (kept + over);
+                    if inside(marcher, b, planned + mid * delta, (t, s))? {
+                        kept = mid;
+                    } else {
+                        over = mid;
+                    }
+                }
+                delta *= kept;
+                cut = true;
+                marcher.hold(b.control, planned + delta);
+            }
+            seen.record(delta, cut, h);
+        }
+        Ok(())
+    }
+}
+
+/// Whether every output `b` protects is within its envelope with its control at `value`, the
+/// point model settled at `(t, s)`.
+fn inside(
+    marcher: &mut Marcher,
+    b: &BoundLaw,
+    value: f64,
+    (t, s): (f64, &[f64]),
+) -> Result<bool, String> {
+    marcher.hold(b.control, value);
+    marcher
+        .settle(t, s)
+        .map_err(|e| format!("the replay's envelope protection failed at t = {t:.1} s: {e}"))?;
+    let v = &marcher.plan().model.core.values;
+    Ok(b.law
+        .protect
+        .iter()
+        .zip(&b.guards)
+        .all(|((_, lo, hi), &g)| v[g] >= *lo && v[g] <= *hi))
 }
 
 /// The node times within one step of transcription `t` and the nodes of one polynomial after
@@ -153,11 +299,7 @@ impl Corrections {
 /// The corrected value of a law's control from its planned value `planned` and the flown
 /// departures from the plan, by gain (its index in `law.gains`): `(value, correction applied,
 /// whether a bound cut it)`. A departure the plan cannot give (past its nodes) adds nothing.
-pub fn correct(
-    law: &Law,
-    planned: f64,
-    departure: impl Fn(usize) -> Option<f64>,
-) -> (f64, f64, bool) {
+fn correct(law: &Law, planned: f64, departure: impl Fn(usize) -> Option<f64>) -> (f64, f64, bool) {
     let wanted = planned
         + law
             .gains
