@@ -737,3 +737,61 @@ optimizer: { type: ipm, tolerance: 1.0e-12 }
     assert!((limits[0] - limits[1]).abs() < 1e-6, "{limits:?}");
     assert!(limits[0] < 2.0 / 3.0 - 1e-3, "{limits:?}");
 }
+
+/// A horizon that no rung solves with its states' `bound_points` is solved without them,
+/// and the record says so. The double integrator x'' = u from x = −0.07, v = 0.4, with x ≤ 0
+/// and u ∈ [−1, 1] held over 1 s steps, is then on x(t) = −0.07 + 0.4t + u·t²/2. At mid-step
+/// that is ≤ 0 only for u ≤ −1.04, so with one bound point a step the first horizon is
+/// infeasible. At the Radau nodes ((4 ∓ √6)/10 and 1 s) it is ≤ 0 for u ≤ −0.904, so without
+/// the point it is feasible, and min ∫u² flies that limit. The next horizons start with
+/// v ≈ −0.5 and keep their points.
+#[test]
+fn a_horizon_that_cannot_keep_its_bound_points_drops_them() {
+    let text = r#"
+name: wall_between_nodes
+phase:
+  transcription: { type: radau, segments: 8, order: 3 }
+  duration: 8.0
+  components:
+    - name: dynamics
+      type: expr
+      options:
+        exprs: ["xdot = v", "vdot = u", "L = u^2"]
+  states:
+    x: { rate: xdot, initial: -0.07, upper: 0.0, bound_points: 1, guess: [-0.07, -0.5] }
+    v: { rate: vdot, initial: 0.4, guess: [0.4, -0.5] }
+  controls:
+    u: { hold: true, lower: -1.0, upper: 1.0, guess: [-1.0] }
+  objective: { integral: L }
+driver: { type: receding_horizon, horizon: 4, keep: 2, shift: 2, attempts: 2 }
+optimizer: { type: ipm, tolerance: 1.0e-9, max_iterations: 300 }
+"#;
+    let mut p = common::from_text(text).unwrap();
+    let r = p.run(&Default::default());
+    assert_eq!(r.status, "converged", "{}", r.message);
+    assert_eq!(r.metrics["horizons_without_bound_points"], 1);
+    let horizons = r.metrics["horizons"].as_array().unwrap();
+    assert_eq!(horizons.len(), 3);
+    assert_eq!(horizons[0]["without_bound_points"], true);
+    assert_eq!(horizons[0]["steps"], 4, "dropped before it is cut");
+    let failed = horizons[0]["failed_attempts"].as_array().unwrap();
+    // both rungs with the points failed, then the first without them converged
+    assert_eq!(failed.len(), 2, "{failed:?}");
+    assert!(failed
+        .iter()
+        .all(|f| f.get("without_bound_points").is_none()));
+    for h in &horizons[1..] {
+        assert!(h.get("without_bound_points").is_none(), "{h}");
+        assert!(h.get("failed_attempts").is_none(), "{h}");
+    }
+    // the first step flies the nodes' limit, whose polynomial crosses x = 0 at mid-step
+    let t2 = (4.0 + 6f64.sqrt()) / 10.0;
+    let limit = (0.07 - 0.4 * t2) / (t2 * t2 / 2.0);
+    let u = &r.design_variables["u_segments"];
+    assert!((u[0] - limit).abs() < 1e-5, "{} against {limit}", u[0]);
+    assert!(-0.07 + 0.4 * 0.5 + u[0] * 0.125 > 0.01);
+    let x = &r.design_variables["x"];
+    assert!(x.iter().all(|&v| v <= 1e-7), "{x:?}");
+    // past the first step nothing binds: x falls away from the wall with u = 0
+    assert!(u[1..].iter().all(|v| v.abs() < 1e-5), "{u:?}");
+}

@@ -9,7 +9,9 @@
 //! horizon enter the trajectory; the next horizon starts `shift` steps on and overwrites any
 //! overlap. Final conditions and final constraints apply to the horizon that reaches the
 //! phase's end only. A horizon that fails climbs a ladder of other starts (its primal values
-//! alone, a simulation with the controls held, the file's guesses, a looser tolerance); one
+//! alone, a simulation with the controls held, the file's guesses, a looser tolerance), then,
+//! if the states have `bound_points`, the first two without them, then the span cut to the
+//! previous horizon's remaining steps; one
 //! that still fails stops the run with its place in the report, and the trajectory up to it. The
 //! stitched trajectory is then evaluated on the whole phase's model, so the report's defects,
 //! path constraints and objective are those of the full problem.
@@ -44,6 +46,11 @@ struct HorizonRecord {
     steps: usize,
     iterations: usize,
     wall_time_s: f64,
+    /// Whether it was solved with the states' `bound_points` dropped (the ladder's pass after
+    /// every rung failed with them): its nodes meet the bounds, the polynomial between them
+    /// may not.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    without_bound_points: bool,
     /// The solves that failed before the one that converged, in the order of the ladder.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     failed_attempts: Vec<FailedAttempt>,
@@ -56,6 +63,9 @@ struct FailedAttempt {
     rung: &'static str,
     /// The steps it spanned (fewer than the horizon's on the cut rung).
     steps: usize,
+    /// Whether the states' `bound_points` were dropped for it.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    without_bound_points: bool,
     status: String,
     message: String,
     iterations: usize,
@@ -91,6 +101,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
     }
     let step = duration / total as f64;
     let per = nodes_per_step(&phase.transcription);
+    let bound_points = phase.states.values().any(|s| s.bound_points > 0);
     // what the chain stitches: (design variable, values per step, whether it has an end node)
     let mut names: Vec<(String, usize, bool)> = phase
         .states
@@ -139,9 +150,18 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         // to fly can leave the next horizon without a feasible continuation
         let full = rh.horizon.min(total - start);
         let shortened = previous_steps.saturating_sub(rh.shift);
-        let mut spans = vec![full];
+        // each pass is a span and whether the states' bounds between the nodes are kept: a
+        // horizon that no rung solves with them is tried without them (its nodes still meet
+        // every bound) before it is cut
+        let mut passes = vec![(full, true)];
+        if bound_points {
+            passes.push((full, false));
+        }
         if previous.is_some() && shortened >= rh.keep.max(1) && shortened < full {
-            spans.push(shortened);
+            passes.push((shortened, true));
+            if bound_points {
+                passes.push((shortened, false));
+            }
         }
         let t0 = Instant::now();
         let mut outcome = None;
@@ -151,14 +171,21 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         // the simulated tail of the shifted start, flown once for every rung that shifts
         let mut tail: Option<Result<indexmap::IndexMap<String, Vec<f64>>, String>> = None;
         let (mut steps, mut last) = (full, start + full == total);
-        for (pass, &span) in spans.iter().enumerate() {
-            steps = span;
-            last = start + steps == total;
-            if pass > 0 {
+        let mut kept_points = true;
+        for (pass, &(span, points)) in passes.iter().enumerate() {
+            if pass > 0 && span != steps {
                 tail = None;
             }
+            steps = span;
+            kept_points = points;
+            last = start + steps == total;
             let mut spec = problem.original.clone();
             let mut ph = phase.clone();
+            if !points {
+                for s in ph.states.values_mut() {
+                    s.bound_points = 0;
+                }
+            }
             ph.transcription = phase.transcription.with_segments(steps);
             ph.duration = DurationSpec::Fixed(steps as f64 * step);
             ph.initial_time = phase.initial_time + start as f64 * step;
@@ -288,18 +315,20 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                 failed_attempts.push(FailedAttempt {
                     rung: RUNGS[attempt.min(4)],
                     steps,
+                    without_bound_points: !points,
                     status: report.status.clone(),
                     message: report.message.clone(),
                     iterations: report.iterations,
                     wall_time_s: report.wall_time_s,
                 });
                 tried.push(format!(
-                    "{}{}: {} ({})",
-                    if pass > 0 {
+                    "{}{}{}: {} ({})",
+                    if steps < full {
                         format!("cut to {steps} steps, ")
                     } else {
                         String::new()
                     },
+                    if points { "" } else { "without bound points, " },
                     RUNGS[attempt.min(4)],
                     report.status,
                     report.message
@@ -349,6 +378,7 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
                     status: report.status.clone(),
                     attempts,
                     steps,
+                    without_bound_points: !kept_points,
                     iterations: report.iterations,
                     wall_time_s: wall,
                     failed_attempts: std::mem::take(&mut failed_attempts),
@@ -370,11 +400,14 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             let done = index + 1;
             let elapsed = clock.elapsed().as_secs_f64();
             let left = elapsed / done as f64 * (count - done) as f64;
-            let cut = if steps < full {
+            let mut cut = if steps < full {
                 format!("  (cut to {steps} of {full} steps)")
             } else {
                 String::new()
             };
+            if !kept_points {
+                cut.push_str("  (without bound points)");
+            }
             println!(
                 "horizon {done}/{count}  t = {:.1} s of {:.1} s  {} iterations  {:.2} s  (about {:.1} s left){cut}",
                 phase.initial_time + (start + steps) as f64 * step,
@@ -682,6 +715,8 @@ fn finish(
         "failed_attempts": failed.len(),
         "failed_attempt_iterations": failed.iter().map(|f| f.iterations).sum::<usize>(),
         "failed_attempt_time_s": failed.iter().map(|f| f.wall_time_s).sum::<f64>(),
+        // the horizons solved with the states' bound points dropped (by the ladder)
+        "horizons_without_bound_points": records.iter().filter(|r| r.without_bound_points).count(),
     });
     report.timeseries = timeseries;
     report
