@@ -26,6 +26,11 @@ quantities:
   # times the path's cost (README, "Bounds between the nodes")
   order: 3
   elements: 1
+  # points inside each element where the path's polynomials for the flight-path angle and the
+  # altitude keep their bounds as well as at the nodes (0: the nodes only). Three cut the
+  # whole day's tracked flight outside gamma's bound from 50 s to 17 s, at 1.3 times the
+  # path's cost (README, "Bounds on the polynomial between the nodes")
+  bound_points: 0
   # the trajectory the first propulsion design is for: the steady orbit at 383 kg, held all
   # day (propulsion_design.yaml's own default); the path replaces it
   design_nodes: 2
@@ -139,6 +144,8 @@ subproblems:
       phase.duration: day_s
       phase.transcription.order: order
       phase.transcription.elements: elements
+      phase.states.gamma.bound_points: bound_points
+      phase.states.h.bound_points: bound_points
       inputs.mass: total_mass
       inputs.battery_mass: battery_mass
       inputs.CT_table: CT_table
