@@ -12,6 +12,7 @@ mod mdf;
 mod monolithic;
 mod nested;
 mod receding;
+mod receding_ladder;
 pub mod replay;
 pub mod replay_bounds;
 pub mod replay_check;

@@ -8,14 +8,14 @@
 //! state as defects, which on the SRHALE path cost about twice the iterations. The first `keep` steps of each
 //! horizon enter the trajectory; the next horizon starts `shift` steps on and overwrites any
 //! overlap. Final conditions and final constraints apply to the horizon that reaches the
-//! phase's end only. A horizon that fails climbs a ladder of other starts (its primal values
-//! alone, a simulation with the controls held, the file's guesses, a looser tolerance), then,
-//! if the states have `bound_points`, the first two without them, then the span cut to the
-//! previous horizon's remaining steps; one
+//! phase's end only. A horizon that fails climbs a ladder of other starts and easier asks
+//! (`receding_ladder`: its primal values alone, a simulation with the controls held, the
+//! file's guesses, a looser tolerance, its states' `bound_points` dropped, its span cut); one
 //! that still fails stops the run with its place in the report, and the trajectory up to it. The
 //! stitched trajectory is then evaluated on the whole phase's model, so the report's defects,
 //! path constraints and objective are those of the full problem.
 
+use super::receding_ladder::Start;
 use super::report::Report;
 use super::{Problem, RunOptions};
 use crate::spec::{
@@ -150,199 +150,171 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
         // to fly can leave the next horizon without a feasible continuation
         let full = rh.horizon.min(total - start);
         let shortened = previous_steps.saturating_sub(rh.shift);
-        // each pass is a span and whether the states' bounds between the nodes are kept: a
-        // horizon that no rung solves with them is tried without them (its nodes still meet
-        // every bound) before it is cut
-        let mut passes = vec![(full, true)];
-        if bound_points {
-            passes.push((full, false));
-        }
-        if previous.is_some() && shortened >= rh.keep.max(1) && shortened < full {
-            passes.push((shortened, true));
-            if bound_points {
-                passes.push((shortened, false));
-            }
-        }
+        let cut = (previous.is_some() && shortened >= rh.keep.max(1)).then_some(shortened);
+        let rungs = super::receding_ladder::rungs(rh.attempts, full, cut, bound_points);
         let t0 = Instant::now();
         let mut outcome = None;
         let mut attempts = 0;
         let mut tried: Vec<String> = Vec::new();
         let mut failed_attempts = Vec::new();
-        // the simulated tail of the shifted start, flown once for every rung that shifts
+        // the simulated tail of the shifted start, flown once for every rung of one span
         let mut tail: Option<Result<indexmap::IndexMap<String, Vec<f64>>, String>> = None;
         let (mut steps, mut last) = (full, start + full == total);
         let mut kept_points = true;
-        for (pass, &(span, points)) in passes.iter().enumerate() {
-            if pass > 0 && span != steps {
+        // the horizon's file for the current span and points, and a span and points that
+        // could not be posed (their other rungs are skipped)
+        let mut posed: Option<((usize, bool), ProblemSpec)> = None;
+        let mut unposed = None;
+        for rung in &rungs {
+            let key = (rung.steps, rung.bound_points);
+            if unposed == Some(key) {
+                continue;
+            }
+            if rung.steps != steps {
                 tail = None;
             }
-            steps = span;
-            kept_points = points;
+            steps = rung.steps;
+            kept_points = rung.bound_points;
             last = start + steps == total;
-            let mut spec = problem.original.clone();
-            let mut ph = phase.clone();
-            if !points {
-                for s in ph.states.values_mut() {
-                    s.bound_points = 0;
-                }
+            if posed.as_ref().is_none_or(|(k, _)| *k != key) {
+                let spec = horizon_spec(
+                    problem,
+                    &phase,
+                    (index, start, steps, step),
+                    last,
+                    rung.bound_points,
+                    &current,
+                );
+                posed = Some((key, spec));
             }
-            ph.transcription = phase.transcription.with_segments(steps);
-            ph.duration = DurationSpec::Fixed(steps as f64 * step);
-            ph.initial_time = phase.initial_time + start as f64 * step;
-            for (k, s) in ph.states.values_mut().enumerate() {
-                if index > 0 {
-                    // the interior point relaxes bounds by about 1e-8 relative (IPOPT's
-                    // bound_relax_factor), so the carried state may sit just outside its bound;
-                    // it is put back on it, or the next horizon could not be posed
-                    let lower = s.lower.unwrap_or(f64::NEG_INFINITY);
-                    let upper = s.upper.unwrap_or(f64::INFINITY);
-                    s.initial = Some(if lower <= upper {
-                        current[k].clamp(lower, upper)
-                    } else {
-                        current[k]
-                    });
-                }
-                if !last {
-                    s.r#final = None;
-                }
-            }
-            if index > 0 {
-                ph.initial_constraints.clear();
-            }
-            if !last {
-                ph.final_constraints.clear();
-            }
-            spec.phase = Some(ph);
-            spec.driver = DriverSpec::Monolithic {
-                initialize: MonolithicStart::Analysis,
-                explicit_outputs: Default::default(),
+            let Some((_, spec)) = &posed else {
+                continue;
             };
-            for attempt in 0..if pass == 0 { rh.attempts.max(1) } else { 2 } {
-                attempts += 1;
-                // the ladder: the previous horizon shifted (with its multipliers when asked), then
-                // its primal values alone with a fresh barrier, then a simulation from the
-                // horizon's start with the controls held, then the file's own guesses, then the
-                // shifted primal values at a looser tolerance
-                let mut s = spec.clone();
-                if attempt >= 4 {
-                    s.optimizer = s.optimizer.loosened(100.0);
-                }
-                let shifted_primal = !(2..4).contains(&attempt);
-                let simulated = match (attempt, &previous) {
-                    (2, Some(prev)) => {
-                        let held = held_controls(&phase, &names, prev, Some(rh.shift));
-                        let wanted: Vec<String> = names.iter().map(|(n, _, _)| n.clone()).collect();
-                        match super::simulated_guess::simulate_horizon(
-                            &spec,
-                            &problem.source,
-                            &problem.registry,
-                            held,
-                            &wanted,
-                        ) {
-                            Ok(v) => Some(v),
-                            Err(e) => {
-                                outcome = Some(Err(format!(
-                                    "horizon {}: no simulated restart ({e})",
-                                    index + 1
-                                )));
-                                continue;
-                            }
-                        }
-                    }
-                    (2, None) => {
-                        tried.push(format!("{}: not possible (no previous horizon)", RUNGS[2]));
-                        continue;
-                    }
-                    _ => None,
-                };
-                let warm_duals = match (&previous_duals, attempt) {
-                    (Some((d, prev_steps)), 0) if rh.warm_start == HorizonWarmStart::PrimalDual => {
-                        s.optimizer = s.optimizer.warm_started();
-                        Some(shift_duals(d, *prev_steps, rh.shift))
-                    }
-                    _ => None,
-                };
-                let mut sub = match Problem::from_spec(s, problem.source.clone(), &problem.registry)
-                {
-                    Ok(p) => p,
-                    Err(e) => {
-                        outcome = Some(Err(format!(
-                            "horizon {} could not be posed: {e}",
-                            index + 1
-                        )));
-                        break;
-                    }
-                };
-                if index > 0 && phase.controls.values().all(|c| c.hold) {
-                    free_first_node(&mut sub, &phase);
-                }
-                if shifted_primal {
-                    if let Some(prev) = &previous {
-                        let added = steps.saturating_sub(previous_steps.saturating_sub(rh.shift));
-                        if tail.is_none() && rh.tail == HorizonTail::Simulate && added > 0 {
-                            let t_end = phase.initial_time
-                                + (start + previous_steps).saturating_sub(rh.shift) as f64 * step;
-                            tail = Some(simulated_tail(
-                                &spec,
-                                (t_end, step, added),
-                                &names,
-                                prev,
-                                problem,
-                            ));
-                        }
-                        let tail = tail.as_ref().and_then(|t| t.as_ref().ok());
-                        warm_start(&mut sub, &names, prev, (rh.shift, previous_steps), tail);
-                    }
-                    sub.initial_duals = warm_duals;
-                }
-                if let Some(values) = &simulated {
-                    for d in sub.targets.design.iter_mut() {
-                        if let Some(v) = values.get(&d.name).filter(|v| v.len() == d.var.size) {
-                            let mut guess = v.clone();
-                            if d.lower[0] == d.upper[0] {
-                                guess[0] = d.lower[0];
-                            }
-                            d.initial = Some(guess);
-                        }
-                    }
-                }
-                let report = sub.run(&RunOptions::default());
-                breakdown.add(report.wall_time_s, &report.metrics);
-                if report.status == "converged" {
-                    outcome = Some(Ok((sub, report)));
-                    break;
-                }
-                failed_attempts.push(FailedAttempt {
-                    rung: RUNGS[attempt.min(4)],
-                    steps,
-                    without_bound_points: !points,
-                    status: report.status.clone(),
-                    message: report.message.clone(),
-                    iterations: report.iterations,
-                    wall_time_s: report.wall_time_s,
-                });
-                tried.push(format!(
-                    "{}{}{}: {} ({})",
-                    if steps < full {
-                        format!("cut to {steps} steps, ")
-                    } else {
-                        String::new()
-                    },
-                    if points { "" } else { "without bound points, " },
-                    RUNGS[attempt.min(4)],
-                    report.status,
-                    report.message
-                ));
-                outcome = Some(Err(format!(
-                    "horizon {} of {count} (from t = {:.1} s) failed every attempt: {}",
-                    index + 1,
-                    phase.initial_time + start as f64 * step,
-                    tried.join("; ")
-                )));
+            attempts += 1;
+            let mut s = spec.clone();
+            if rung.start == Start::Looser {
+                s.optimizer = s.optimizer.loosened(100.0);
             }
-            if matches!(outcome, Some(Ok(_))) {
+            let simulated = match (rung.start, &previous) {
+                (Start::Simulated, Some(prev)) => {
+                    let held = held_controls(&phase, &names, prev, Some(rh.shift));
+                    let wanted: Vec<String> = names.iter().map(|(n, _, _)| n.clone()).collect();
+                    match super::simulated_guess::simulate_horizon(
+                        spec,
+                        &problem.source,
+                        &problem.registry,
+                        held,
+                        &wanted,
+                    ) {
+                        Ok(v) => Some(v),
+                        Err(e) => {
+                            outcome = Some(Err(format!(
+                                "horizon {}: no simulated restart ({e})",
+                                index + 1
+                            )));
+                            continue;
+                        }
+                    }
+                }
+                (Start::Simulated, None) => {
+                    tried.push(format!(
+                        "{}: not possible (no previous horizon)",
+                        rung.start.name()
+                    ));
+                    continue;
+                }
+                _ => None,
+            };
+            let warm_duals = match (&previous_duals, rung.start) {
+                (Some((d, prev_steps)), Start::Shifted)
+                    if rh.warm_start == HorizonWarmStart::PrimalDual =>
+                {
+                    s.optimizer = s.optimizer.warm_started();
+                    Some(shift_duals(d, *prev_steps, rh.shift))
+                }
+                _ => None,
+            };
+            let mut sub = match Problem::from_spec(s, problem.source.clone(), &problem.registry) {
+                Ok(p) => p,
+                Err(e) => {
+                    outcome = Some(Err(format!(
+                        "horizon {} could not be posed: {e}",
+                        index + 1
+                    )));
+                    unposed = Some(key);
+                    continue;
+                }
+            };
+            if index > 0 && phase.controls.values().all(|c| c.hold) {
+                free_first_node(&mut sub, &phase);
+            }
+            if rung.start.shifted() {
+                if let Some(prev) = &previous {
+                    let added = steps.saturating_sub(previous_steps.saturating_sub(rh.shift));
+                    if tail.is_none() && rh.tail == HorizonTail::Simulate && added > 0 {
+                        let t_end = phase.initial_time
+                            + (start + previous_steps).saturating_sub(rh.shift) as f64 * step;
+                        tail = Some(simulated_tail(
+                            spec,
+                            (t_end, step, added),
+                            &names,
+                            prev,
+                            problem,
+                        ));
+                    }
+                    let tail = tail.as_ref().and_then(|t| t.as_ref().ok());
+                    warm_start(&mut sub, &names, prev, (rh.shift, previous_steps), tail);
+                }
+                sub.initial_duals = warm_duals;
+            }
+            if let Some(values) = &simulated {
+                for d in sub.targets.design.iter_mut() {
+                    if let Some(v) = values.get(&d.name).filter(|v| v.len() == d.var.size) {
+                        let mut guess = v.clone();
+                        if d.lower[0] == d.upper[0] {
+                            guess[0] = d.lower[0];
+                        }
+                        d.initial = Some(guess);
+                    }
+                }
+            }
+            let report = sub.run(&RunOptions::default());
+            breakdown.add(report.wall_time_s, &report.metrics);
+            if report.status == "converged" {
+                outcome = Some(Ok((sub, report)));
                 break;
             }
+            failed_attempts.push(FailedAttempt {
+                rung: rung.start.name(),
+                steps,
+                without_bound_points: !rung.bound_points,
+                status: report.status.clone(),
+                message: report.message.clone(),
+                iterations: report.iterations,
+                wall_time_s: report.wall_time_s,
+            });
+            tried.push(format!(
+                "{}{}{}: {} ({})",
+                if steps < full {
+                    format!("cut to {steps} steps, ")
+                } else {
+                    String::new()
+                },
+                if rung.bound_points {
+                    ""
+                } else {
+                    "without bound points, "
+                },
+                rung.start.name(),
+                report.status,
+                report.message
+            ));
+            outcome = Some(Err(format!(
+                "horizon {} of {count} (from t = {:.1} s) failed every attempt: {}",
+                index + 1,
+                phase.initial_time + start as f64 * step,
+                tried.join("; ")
+            )));
         }
         let wall = t0.elapsed().as_secs_f64();
         match outcome {
@@ -458,14 +430,58 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
     report
 }
 
-/// The ladder's rungs, in the order they are tried.
-const RUNGS: [&str; 5] = [
-    "shifted warm start",
-    "shifted primal, fresh barrier",
-    "simulated restart",
-    "the file's guesses",
-    "looser tolerance",
-];
+/// The file of one horizon: the phase re-posed over `steps` steps from step `start` (the
+/// `index`-th horizon, steps of `step` seconds), from the carried states `current` after the
+/// first, its final conditions kept only when it is the `last`, and its states'
+/// `bound_points` dropped unless `points`.
+fn horizon_spec(
+    problem: &Problem,
+    phase: &crate::spec::PhaseSpec,
+    (index, start, steps, step): (usize, usize, usize, f64),
+    last: bool,
+    points: bool,
+    current: &[f64],
+) -> ProblemSpec {
+    let mut spec = problem.original.clone();
+    let mut ph = phase.clone();
+    if !points {
+        for s in ph.states.values_mut() {
+            s.bound_points = 0;
+        }
+    }
+    ph.transcription = phase.transcription.with_segments(steps);
+    ph.duration = DurationSpec::Fixed(steps as f64 * step);
+    ph.initial_time = phase.initial_time + start as f64 * step;
+    for (k, s) in ph.states.values_mut().enumerate() {
+        if index > 0 {
+            // the interior point relaxes bounds by about 1e-8 relative (IPOPT's
+            // bound_relax_factor), so the carried state may sit just outside its bound; it is
+            // put back on it, or the next horizon could not be posed
+            let lower = s.lower.unwrap_or(f64::NEG_INFINITY);
+            let upper = s.upper.unwrap_or(f64::INFINITY);
+            s.initial = Some(if lower <= upper {
+                current[k].clamp(lower, upper)
+            } else {
+                current[k]
+            });
+        }
+        if !last {
+            s.r#final = None;
+        }
+    }
+    if index > 0 {
+        ph.initial_constraints.clear();
+    }
+    if !last {
+        ph.final_constraints.clear();
+    }
+    spec.phase = Some(ph);
+    spec.driver = DriverSpec::Monolithic {
+        initialize: MonolithicStart::Analysis,
+        explicit_outputs: Default::default(),
+    };
+    spec
+}
 
 /// Each control's value `shift` steps into the previous horizon (where the next one starts),
 /// or at its end for `None`, by the control's name, for a held-controls simulation.
