@@ -6,6 +6,7 @@
 
 mod analysis;
 mod atc;
+pub mod crossing;
 pub mod flight_modes;
 mod gauss_seidel;
 mod mdf;

@@ -176,19 +176,19 @@ pub fn run(problem: &mut Problem, rh: &RecedingHorizonSpec, options: &RunOptions
             steps = rung.steps;
             kept_points = rung.bound_points;
             last = start + steps == total;
-            if posed.as_ref().is_none_or(|(k, _)| *k != key) {
-                let spec = horizon_spec(
-                    problem,
-                    &phase,
-                    (index, start, steps, step),
-                    last,
-                    rung.bound_points,
-                    &current,
-                );
-                posed = Some((key, spec));
-            }
-            let Some((_, spec)) = &posed else {
-                continue;
+            let spec = match &mut posed {
+                Some((k, spec)) if *k == key => &*spec,
+                slot => {
+                    let spec = horizon_spec(
+                        problem,
+                        &phase,
+                        (index, start, steps, step),
+                        last,
+                        rung.bound_points,
+                        &current,
+                    );
+                    &slot.insert((key, spec)).1
+                }
             };
             attempts += 1;
             let mut s = spec.clone();

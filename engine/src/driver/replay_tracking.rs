@@ -13,7 +13,7 @@
 //!
 //! Envelope protection keeps chosen outputs within bounds (CL on its limit, a propeller
 //! that must not windmill): where the corrected control would take one outside, the
-//! correction is cut back, by regula falsi on its size, until it holds.
+//! correction is cut back, by regula falsi on its size (`crossing::held_end`), until it holds.
 //!
 //! The law is linear state feedback with fixed gains, which the problem file gives, as
 //! OpenMDAO/Dymos users write a simulation's controller by hand. A gain schedule or an LQR
@@ -189,17 +189,23 @@ impl<'a> Pilot<'a> {
                     let kept = if at_plan < 0.0 {
                         0.0
                     } else {
-                        inside_fraction(
+                        // to 1e-9 of the margin's change over the whole correction
+                        let change = at_plan - outside;
+                        let tolerance = if change.is_finite() {
+                            1e-9 * change
+                        } else {
+                            0.0
+                        };
+                        super::crossing::held_end(
                             |f| margin(marcher, b, planned + f * delta, (t, s)),
                             at_plan,
                             outside,
+                            tolerance,
                         )?
                     };
                     delta *= kept;
                     cut = true;
                     marcher.hold(b.control, planned + delta);
-                } else {
-                    marcher.hold(b.control, value);
                 }
             }
             seen.record(delta, cut, h);
@@ -236,48 +242,6 @@ fn margin(
             }
         })
         .fold(f64::INFINITY, f64::min))
-}
-
-/// The largest fraction of a correction that keeps its envelope, found between none of it
-/// (margin `inside` ≥ 0) and all of it (margin `outside` < 0) by regula falsi with the
-/// Illinois rule (the retained end's margin halved when it is kept twice). A protected
-/// output is close to linear in its control over one correction (CL in α, the torque in ω),
-/// so a few settles of the point model do what bisection took 30 for. It returns the inside
-/// end of the bracket, once that is within 1e-9 of the crossing (in the bracket's width or
-/// in the margin, relative to its change over the whole correction).
-fn inside_fraction(
-    mut margin: impl FnMut(f64) -> Result<f64, String>,
-    inside: f64,
-    outside: f64,
-) -> Result<f64, String> {
-    let tolerance = 1e-9 * (inside - outside);
-    let (mut a, mut fa, mut b, mut fb) = (0.0, inside, 1.0, outside);
-    // which end moved last: 1 the inside one, -1 the outside one
-    let mut moved = 0;
-    for _ in 0..100 {
-        if b - a <= 1e-9 || fa <= tolerance {
-            break;
-        }
-        let mut x = a + (b - a) * fa / (fa - fb);
-        if !(x > a && x < b) {
-            x = 0.5 * (a + b);
-        }
-        let fx = margin(x)?;
-        if fx >= 0.0 {
-            (a, fa) = (x, fx);
-            if moved == 1 {
-                fb *= 0.5;
-            }
-            moved = 1;
-        } else {
-            (b, fb) = (x, fx);
-            if moved == -1 {
-                fa *= 0.5;
-            }
-            moved = -1;
-        }
-    }
-    Ok(a)
 }
 
 /// The node times within one step of transcription `t` and the nodes of one polynomial after
@@ -461,40 +425,6 @@ mod tests {
         }
         assert_eq!(plan.planned("x", 2, 0.5), None);
         assert_eq!(plan.planned("y", 0, 0.5), None);
-    }
-
-    #[test]
-    fn the_envelope_cut_finds_the_crossing_in_a_few_settles() {
-        // a margin linear in the fraction, as CL is in alpha: the secant lands on it
-        let mut calls = 0;
-        let f = inside_fraction(
-            |x| {
-                calls += 1;
-                Ok(0.3 - x)
-            },
-            0.3,
-            -0.7,
-        )
-        .unwrap();
-        assert!((f - 0.3).abs() < 1e-9 && f <= 0.3, "{f}");
-        assert!(calls <= 2, "{calls} settles");
-        // a curved one: the Illinois rule keeps it from creeping in from one side
-        let mut calls = 0;
-        let g = |x: f64| 0.125 - x * x * x;
-        let f = inside_fraction(
-            |x| {
-                calls += 1;
-                Ok(g(x))
-            },
-            g(0.0),
-            g(1.0),
-        )
-        .unwrap();
-        assert!(g(f) >= 0.0 && (f - 0.5).abs() < 1e-8, "{f}");
-        assert!(calls <= 12, "{calls} settles");
-        // already on the crossing at the start: none of it is kept
-        let f = inside_fraction(|_| unreachable!(), 0.0, -1.0).unwrap();
-        assert_eq!(f, 0.0);
     }
 
     #[test]

@@ -385,47 +385,28 @@ impl<'a> Marcher<'a> {
                 .filter(|(_, (a, b))| **a < 0.0 && **b >= 0.0)
                 .map(|(k, (a, b))| (k, a / (a - b)))
                 .min_by(|x, y| x.1.total_cmp(&y.1));
-            let Some((k, theta)) = crossing else {
+            let Some((k, _)) = crossing else {
                 self.record_events(t, piece, &e0);
                 t = end;
                 s = s1;
                 continue;
             };
-            // regula falsi (Illinois) on the step fraction, keeping the end where it holds
-            let (mut lo, mut hi, mut glo, mut ghi) = (0.0, 1.0, g0[k], g1[k]);
-            let mut theta = theta.clamp(1e-9, 1.0);
+            // the step fraction where it becomes true, on the side where it is (the first
+            // trial is the linear interpolation above)
             let mut at = s1;
-            let mut kept = 0i8; // which end stayed last time: −1 low, +1 high
-            for _ in 0..60 {
-                if hi - lo <= 1e-9 {
-                    break;
-                }
-                let trial = self.step(t, &s, theta * piece).map_err(fail)?;
-                let gt = self.transition_values()[k];
-                if gt >= 0.0 {
-                    hi = theta;
-                    ghi = gt;
-                    at = trial;
-                    if kept == -1 {
-                        glo *= 0.5;
+            let hi = crate::driver::crossing::held_end(
+                |theta| {
+                    let trial = self.step(t, &s, theta * piece).map_err(fail)?;
+                    let gt = self.transition_values()[k];
+                    if gt >= 0.0 {
+                        at = trial;
                     }
-                    kept = -1;
-                } else {
-                    lo = theta;
-                    glo = gt;
-                    if kept == 1 {
-                        ghi *= 0.5;
-                    }
-                    kept = 1;
-                }
-                if gt == 0.0 {
-                    break;
-                }
-                theta = lo + (hi - lo) * glo / (glo - ghi);
-                if !(theta > lo && theta < hi) {
-                    theta = 0.5 * (lo + hi);
-                }
-            }
+                    Ok(gt)
+                },
+                g0[k],
+                g1[k],
+                0.0,
+            )?;
             // settle at the located instant (the last trial may have been before it)
             self.settle(t + hi * piece, &at).map_err(fail)?;
             self.record_events(t, hi * piece, &e0);
