@@ -277,6 +277,13 @@ impl ExplicitComponent for ExprComponent {
         }
         Ok(())
     }
+
+    /// The interpreter's dispatch and every transcendental's value would be paid again on each
+    /// hyper-dual pass; one wide pass pays them once (the SRHALE reference horizon's Hessians
+    /// 0.099 → 0.076 s, the solve 0.384 → 0.363 s, medians of 6 interleaved).
+    fn hessian_in_one_pass(&self) -> bool {
+        true
+    }
 }
 
 #[cfg(test)]

@@ -6,6 +6,7 @@
 //! iteration on its own residuals, with the Jacobian from the same dual passes.
 
 use super::hessian::{HessianPattern, HessianPlan, SecondOrder};
+use super::hessian_vec;
 use super::io::{Inputs, Io, Linearity, Outputs, PartialWrt};
 use super::sparsity::{Pattern, Sparsity};
 use super::traits::{ComputeError, Discipline, ExplicitComponent, ImplicitComponent, Kind};
@@ -536,6 +537,22 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
         values.fill(0.0);
+        let plan = self.plan();
+        if plan.passes.len() > 1 && self.component.hessian_in_one_pass() {
+            let vector = hessian_vec::weighted_hessian(
+                &self.component,
+                inputs,
+                self.hyper_out.len(),
+                &self.hyper_seeds,
+                &plan.passes,
+                weights,
+                values,
+            );
+            if let Some(done) = vector {
+                done?;
+                return check_partials_finite(values);
+            }
+        }
         for k in 0..self.plan().passes.len() {
             self.seed_hyper(inputs, &[], k);
             self.component.compute(
@@ -1006,6 +1023,57 @@ mod tests {
         let mut q = AutoDiff::implicit(Quadratic { h: None }).unwrap();
         check_hessian(&mut q, &[2.0, -8.0, 6.0], &[3.0], &[1.5]);
         assert!(q.second_order_passes() > 0);
+    }
+
+    /// A component that asks for its Hessian in one vector pass.
+    struct OnePass<C>(C);
+
+    impl<C: ExplicitComponent> ExplicitComponent for OnePass<C> {
+        fn setup(&mut self, io: &mut Io) {
+            self.0.setup(io);
+        }
+        fn compute<S: Scalar>(
+            &self,
+            i: &Inputs<S>,
+            o: &mut Outputs<S>,
+        ) -> Result<(), ComputeError> {
+            self.0.compute(i, o)
+        }
+        fn hessian_in_one_pass(&self) -> bool {
+            true
+        }
+    }
+
+    /// The weighted Hessian of `d` at `x`.
+    fn weighted(d: &mut dyn Discipline, x: &[f64], w: &[f64]) -> Vec<f64> {
+        let mut hv = vec![0.0; d.hessian_pattern().unwrap().nnz()];
+        d.weighted_hessian(x, &[], w, &mut hv).unwrap();
+        hv
+    }
+
+    /// One vector pass gives the hyper-dual passes' Hessian (3 colours), and a component with
+    /// more colours than it serves (13) falls back to them; both against finite differences.
+    #[test]
+    fn one_vector_pass_gives_the_hyper_dual_hessian() {
+        let (x, w) = ([0.7, -1.3, 2.1], [0.4, -2.5]);
+        let mut passes = AutoDiff::explicit(Mixed { h: None }).unwrap();
+        let mut one = AutoDiff::explicit(OnePass(Mixed { h: None })).unwrap();
+        assert_eq!(one.pattern().colours, 3);
+        check_hessian(&mut one, &x, &[], &w);
+        let (a, b) = (weighted(&mut passes, &x, &w), weighted(&mut one, &x, &w));
+        assert!(a.iter().any(|v| *v != 0.0));
+        for (p, q) in a.iter().zip(&b) {
+            assert!((p - q).abs() <= 1e-14 * p.abs().max(1.0), "{p} vs {q}");
+        }
+        let nodes = 4;
+        let make = || Polynomial { h: None };
+        let mut passes = AutoDiff::explicit_on(make(), nodes).unwrap();
+        let mut one = AutoDiff::explicit_on(OnePass(make()), nodes).unwrap();
+        assert!(one.pattern().colours > 8);
+        let x: Vec<f64> = (0..12 + nodes).map(|k| 0.1 + 0.05 * k as f64).collect();
+        let w = [1.0, -0.5, 2.0, 0.25];
+        check_hessian(&mut one, &x, &[], &w);
+        assert_eq!(weighted(&mut passes, &x, &w), weighted(&mut one, &x, &w));
     }
 
     #[test]

@@ -10,6 +10,7 @@
 
 mod autodiff;
 mod hessian;
+mod hessian_vec;
 mod inner_solve;
 mod io;
 mod sparsity;

@@ -68,6 +68,16 @@ pub trait ExplicitComponent: Send + 'static {
         inputs: &Inputs<S>,
         outputs: &mut Outputs<S>,
     ) -> Result<(), ComputeError>;
+
+    /// Whether the second derivatives should come from one vector pass over every colour pair
+    /// (num-dual's `Dual2SVec64`) instead of one hyper-dual pass per pair. `false` by default:
+    /// for compiled physics the hyper-dual passes' lighter arithmetic wins. A component whose
+    /// every run carries a fixed cost that does not depend on the seeds (an interpreter's
+    /// dispatch, as `expr` has) says `true`; up to eight colours are served, more keep the
+    /// hyper-dual passes. The two give the same Hessian up to rounding.
+    fn hessian_in_one_pass(&self) -> bool {
+        false
+    }
 }
 
 /// A discipline defined by residuals `R(inputs, states) = 0`, one residual per state element.
