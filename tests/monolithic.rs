@@ -190,3 +190,24 @@ fn lagrangian_hessian_matches_finite_differences_of_the_jacobian() {
         }
     }
 }
+
+/// The components' partials and Hessians shared between two threads give the one-thread solve
+/// to the bit: the same iterations, objective and design. The SRHALE reference horizon's
+/// components cost far more than the split's threshold (about 0.8 ms a Hessian in a release
+/// build), so the two-thread run does split.
+#[test]
+fn two_model_threads_give_the_one_thread_solve_to_the_bit() {
+    let file = "bench/srhale_horizon_reference.yaml";
+    let one = common::run(file, &["optimizer.model_threads=1"]);
+    let two = common::run(file, &["optimizer.model_threads=2"]);
+    assert_eq!(one.status, "converged", "{}", one.message);
+    assert_eq!(one.metrics["model_split_calls"], 0);
+    let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
+    if cores >= 2 {
+        assert!(two.metrics["model_split_calls"].as_u64().unwrap() > 0);
+    }
+    assert_eq!(one.iterations, two.iterations);
+    let (f1, f2) = (one.objective.unwrap().value, two.objective.unwrap().value);
+    assert_eq!(f1.to_bits(), f2.to_bits(), "{f1} vs {f2}");
+    assert_eq!(one.design_variables, two.design_variables);
+}

@@ -15,6 +15,7 @@ pub mod coupling;
 pub mod driver;
 pub mod error;
 pub mod expr;
+mod helper;
 pub mod linalg;
 pub mod memo;
 pub mod model;

@@ -10,11 +10,13 @@ mod assembly;
 mod build;
 mod graph;
 mod run;
+mod split;
 
 pub use assembly::Assembly;
 pub use build::{build_model, unit_conversion};
 pub use graph::{ExecutionStep, GraphView};
 pub use run::{BlockReport, RunReport};
+pub use split::ComponentSplit;
 
 use crate::component::Discipline;
 use crate::coupling::BlockSolver;

@@ -22,7 +22,7 @@ use super::report::Report;
 use super::{Problem, RunOptions, Targets};
 use crate::component::Kind;
 use crate::error::EvalError;
-use crate::model::Model;
+use crate::model::{ComponentSplit, Model};
 use crate::nlp::{Duals, Nlp, NlpScaling};
 use crate::spec::{ExplicitOutputs, MonolithicStart};
 use chain::{Chain, Dep, HessianPullback};
@@ -127,6 +127,8 @@ pub struct MonolithicProblem<'a> {
     /// Wall time of the second derivatives alone (the reverse pass and the components'
     /// weighted Hessians, after the partials), s.
     pub hessian_time: f64,
+    /// The components' partials and Hessians shared between two threads.
+    split: ComponentSplit,
 }
 
 impl<'a> MonolithicProblem<'a> {
@@ -332,7 +334,18 @@ impl<'a> MonolithicProblem<'a> {
             model_time: 0.0,
             jacobian_time: 0.0,
             hessian_time: 0.0,
+            split: ComponentSplit::new(1),
         })
+    }
+
+    /// Calls of the components' partials or Hessians shared between two threads so far.
+    pub fn split_calls(&self) -> usize {
+        self.split.split_calls
+    }
+
+    /// Lets the components' partials and Hessians use up to `threads` threads (1 at first).
+    pub fn set_model_threads(&mut self, threads: usize) {
+        self.split = ComponentSplit::new(threads);
     }
 
     /// The solve's multipliers by name: each design variable's bound multipliers and each
@@ -471,9 +484,7 @@ impl<'a> MonolithicProblem<'a> {
         }
         let clock = std::time::Instant::now();
         let core = &mut self.model.core;
-        for &c in self.chain.order() {
-            core.linearize_component(c)?;
-        }
+        core.linearize_components(self.chain.order(), &mut self.split)?;
         self.chain.accumulate(core);
         self.partials_at = Some(x.to_vec());
         self.jacobian_time += clock.elapsed().as_secs_f64();
@@ -658,7 +669,7 @@ impl Nlp for MonolithicProblem<'_> {
             Objective::Variable(_) | Objective::Constant(_) => {}
         }
         self.chain.backward(core, &mut ybar, &mut weights);
-        let mut evaluated = Ok(());
+        let mut weighed = Vec::with_capacity(self.chain.order().len());
         for &c in self.chain.order() {
             let buffer = &mut self.hess_buffers[c];
             if buffer.is_empty() {
@@ -668,11 +679,14 @@ impl Nlp for MonolithicProblem<'_> {
                 buffer.fill(0.0);
                 continue;
             }
-            evaluated = core.weighted_hessian_component(c, &weights[c], buffer);
-            if evaluated.is_err() {
-                break;
-            }
+            weighed.push(c);
         }
+        let evaluated = core.weighted_hessian_components(
+            &weighed,
+            &weights,
+            &mut self.hess_buffers,
+            &mut self.split,
+        );
         // the buffers go back before any error is returned
         self.adjoint_weights = weights;
         self.adjoint_ybar = ybar;
@@ -736,6 +750,9 @@ pub fn run(
     if let Some(named) = problem.initial_duals.take() {
         nlp.set_named_duals(&named);
     }
+    if let crate::spec::OptimizerSpec::Ipm(ipm) = &spec {
+        nlp.set_model_threads(ipm.model_threads);
+    }
     let exact = nlp.hessian_structure().is_some();
     let (n, m) = (nlp.num_variables(), nlp.num_constraints());
     // posing the NLP (the initial analysis, sparsity and colouring) against solving it: a
@@ -754,6 +771,7 @@ pub fn run(
         nlp.num_substituted(),
     );
     let (model_time, jac_time, hess_time) = (nlp.model_time, nlp.jacobian_time, nlp.hessian_time);
+    let split_calls = nlp.split_calls();
     let duals = result
         .bound_multipliers
         .as_ref()
@@ -780,6 +798,7 @@ pub fn run(
         "model_time_s": model_time,
         "jacobian_time_s": jac_time,
         "hessian_time_s": hess_time,
+        "model_split_calls": split_calls,
         "setup_time_s": setup_time,
         "optimizer_time_s": optimizer_time,
         "linear_solver": result.linear_solver,

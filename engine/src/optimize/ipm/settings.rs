@@ -57,6 +57,10 @@ pub struct IpmSettings {
     /// machine's cores. With 2, independent subtrees of the elimination tree are factored at
     /// the same time when that is estimated to pay, to the same bits as on one thread.
     pub factor_threads: usize,
+    /// Under the `monolithic` driver: the threads the components' partials and weighted
+    /// Hessians may share, at most 2. The components of one evaluation are dealt to both by
+    /// their measured cost; the results are the same bits as on one thread.
+    pub model_threads: usize,
     /// The solver's own console output level (0 = silent; 5 = IPOPT's usual table).
     pub print_level: i32,
     /// Whether the caller should print the engine's iteration table.
@@ -77,6 +81,7 @@ impl Default for IpmSettings {
             warm_start: false,
             skip_unperturbed_trials: 0,
             factor_threads: 2,
+            model_threads: 2,
             print_level: 0,
             print: true,
             options: IndexMap::new(),
@@ -97,6 +102,9 @@ impl IpmSettings {
         }
         if self.factor_threads == 0 {
             return Err("factor_threads must be at least 1, found 0".into());
+        }
+        if self.model_threads == 0 {
+            return Err("model_threads must be at least 1, found 0".into());
         }
         if self.max_iterations == 0 {
             return Err("max_iterations must be at least 1, found 0".into());

@@ -81,7 +81,6 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::rc::Rc;
 use std::time::Instant;
 
-mod helper;
 mod ordering;
 mod permuted;
 mod subtrees;

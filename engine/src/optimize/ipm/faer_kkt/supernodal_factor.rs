@@ -45,8 +45,8 @@ use std::ops::Range;
 use faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky;
 use faer::sparse::linalg::cholesky::{SymbolicCholesky, SymbolicCholeskyRaw};
 
-use super::helper::Helper;
 use super::subtrees::{self, Split};
+use crate::helper::Helper;
 
 /// Bunch and Kaufman's α, which bounds the growth of a 1×1 pivot's update (`(1 + √17)/8`).
 const ALPHA: f64 = 0.640_388_203_202_208_4;
@@ -254,7 +254,7 @@ impl SupernodalLblt {
         } else {
             None
         };
-        let helper = split.as_ref().and_then(|_| Helper::new());
+        let helper = split.as_ref().and_then(|_| Helper::new("solstice-kkt"));
         let split = split.filter(|_| helper.is_some());
         let other = if split.is_some() {
             work.clone()

@@ -1,5 +1,5 @@
-//! A second thread that runs one borrowed job beside the caller: the factorization's two
-//! subtrees at once.
+//! A second thread that runs one borrowed job beside the caller: the KKT factorization's two
+//! subtrees at once, or two halves of a model's component derivatives.
 //!
 //! Why written here: a factorization takes under a millisecond, so the second thread must start
 //! within tens of microseconds. A thread spawned for each one (`std::thread::scope`) started
@@ -82,7 +82,7 @@ fn spin_until(flag: &AtomicBool, limit: Duration) -> bool {
 }
 
 /// A thread that runs one job at a time beside its owner.
-pub(super) struct Helper {
+pub(crate) struct Helper {
     shared: Arc<Shared>,
     thread: Option<JoinHandle<()>>,
 }
@@ -94,8 +94,8 @@ impl std::fmt::Debug for Helper {
 }
 
 impl Helper {
-    /// Starts the thread; `None` if the system cannot.
-    pub fn new() -> Option<Self> {
+    /// Starts the thread, named `name`; `None` if the system cannot.
+    pub fn new(name: &str) -> Option<Self> {
         let shared = Arc::new(Shared {
             state: Mutex::new(State {
                 slot: Slot::Idle,
@@ -108,7 +108,7 @@ impl Helper {
         });
         let theirs = Arc::clone(&shared);
         let thread = std::thread::Builder::new()
-            .name("solstice-kkt".into())
+            .name(name.into())
             .spawn(move || serve(&theirs))
             .ok()?;
         Some(Self {
@@ -234,7 +234,7 @@ mod tests {
 
     #[test]
     fn both_halves_run_and_borrow() {
-        let helper = Helper::new().expect("a thread");
+        let helper = Helper::new("solstice-test").expect("a thread");
         let mut left = vec![0u64; 1000];
         let mut right = vec![0u64; 1000];
         for round in 1..50u64 {
@@ -252,7 +252,7 @@ mod tests {
 
     #[test]
     fn a_panic_on_the_helper_reaches_the_caller_and_the_helper_serves_on() {
-        let helper = Helper::new().expect("a thread");
+        let helper = Helper::new("solstice-test").expect("a thread");
         let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             helper.join(|| panic!("on the helper"), || 1)
         }));
