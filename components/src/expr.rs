@@ -324,6 +324,27 @@ mod tests {
         assert_eq!(jac.len(), 2 * n);
     }
 
+    /// Second derivatives over several vectorized inputs (one vector pass: 4 colours) against
+    /// central differences of the AD Jacobian: transcendentals, powers, quotients and a branch.
+    #[test]
+    fn hessians_of_a_vectorized_formula_match_finite_differences() {
+        let n = 5;
+        let vars = format!(
+            "{{\"a\": {{\"shape\": [{n}]}}, \"b\": {{\"shape\": [{n}]}}, \"c\": {{\"shape\": [{n}]}}, \"d\": {{\"shape\": [{n}]}}}}"
+        );
+        let mut e = build(
+            &[
+                "y = a*sin(b)*exp(0.3*c) + b^2.5/d",
+                "z = max(a*b, c) - cos(a + d)^2 + atan2(c, d)",
+            ],
+            &vars,
+        );
+        assert_eq!(e.pattern().colours, 4);
+        let x: Vec<f64> = (0..4 * n).map(|k| 0.4 + 0.13 * k as f64).collect();
+        let w: Vec<f64> = (0..2 * n).map(|k| 1.0 - 0.2 * k as f64).collect();
+        crate::testing::fd_hessian_check(e.as_mut(), &x, &w, 1e-6);
+    }
+
     #[test]
     fn formulas_may_read_earlier_outputs() {
         let mut d = build(

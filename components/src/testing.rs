@@ -1,4 +1,4 @@
-//! Helpers for the components' tests: AD partials against central differences, and reference
+//! Helpers for the components' tests: AD partials and Hessians against central differences, and reference
 //! tables kept as CSV data.
 
 use solstice_engine::prelude::*;
@@ -27,6 +27,37 @@ pub fn fd_check(d: &mut dyn Discipline, x: &[f64], tol: f64) {
             (ad - fd).abs() <= tol * fd.abs().max(1.0) + noise,
             "d out[{i}] / d in[{j}] at {:?}: AD {ad} vs FD {fd}",
             x[j]
+        );
+    }
+}
+
+/// The weighted Hessian `Σᵢ wᵢ ∇²yᵢ` of an explicit discipline at `x` against central
+/// differences of its AD Jacobian's weighted rows, entry by entry of its Hessian pattern, to
+/// `tol` relative (absolute below 1), with the same steps as [`fd_check`].
+pub fn fd_hessian_check(d: &mut dyn Discipline, x: &[f64], w: &[f64], tol: f64) {
+    let hp = d.hessian_pattern().expect("second derivatives").clone();
+    assert!(hp.nnz() > 0, "no second derivatives to check");
+    let mut hv = vec![0.0; hp.nnz()];
+    d.weighted_hessian(x, &[], w, &mut hv).unwrap();
+    let p = d.pattern().clone();
+    let gradient = |d: &mut dyn Discipline, x: &[f64], col: usize| {
+        let mut jac = vec![0.0; p.nnz()];
+        d.linearize(x, &[], &mut jac).unwrap();
+        (0..p.nnz())
+            .filter(|&nz| p.cols[nz] == col)
+            .map(|nz| w[p.rows[nz]] * jac[nz])
+            .sum::<f64>()
+    };
+    for (k, (&r, &c)) in hp.rows.iter().zip(&hp.cols).enumerate() {
+        let h = if x[c] == 0.0 { 1e-7 } else { 1e-6 * x[c].abs() };
+        let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+        xp[c] += h;
+        xm[c] -= h;
+        let fd = (gradient(d, &xp, r) - gradient(d, &xm, r)) / (2.0 * h);
+        assert!(
+            (hv[k] - fd).abs() <= tol * fd.abs().max(1.0),
+            "d² / d in[{r}] d in[{c}]: AD {} vs FD {fd}",
+            hv[k]
         );
     }
 }

@@ -487,12 +487,20 @@ impl ExplicitComponent for PropellerCurves {
         }
         Ok(())
     }
+
+    /// Each run rebuilds both tables' slopes and searches each node's J interval, whatever
+    /// the seeds: one wide pass does that once (a cold `path_horizon.yaml` Hessian of this
+    /// component: 167 → 90 µs, medians over its 108 calls; every other SRHALE component was
+    /// as fast or faster on the hyper-dual passes).
+    fn hessian_in_one_pass(&self) -> bool {
+        true
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::testing::fd_check;
+    use crate::testing::{fd_check, fd_hessian_check};
 
     /// The spline through the tabulated curve reproduces the BEM between the grid points: the
     /// Table 4 blade at J = 1.225 (between nodes) against a direct BEM solve, to 0.5 % in CT
@@ -538,6 +546,14 @@ mod tests {
         x.extend(&cp_t);
         x.extend([29.0, 33.0, 80.0, 85.0, 0.116, 0.11, 0.9555]);
         fd_check(&mut curves, &x, 1e-6);
+        // second derivatives over the moving inputs, as in a phase whose tables are held: one
+        // vector pass (`hessian_in_one_pass`) over their 4 colours
+        let held = 2 * grid.len();
+        let moving: Vec<bool> = (0..x.len()).map(|c| c >= held).collect();
+        curves.restrict_second_order(&moving, &[]);
+        assert!(curves.second_order_passes() <= 36);
+        let w: Vec<f64> = (0..12).map(|k| 0.3 + 0.1 * k as f64).collect();
+        fd_hessian_check(&mut curves, &x, &w, 1e-5);
         let mut table = AutoDiff::explicit(
             PerformanceTable::new(PerformanceTableOptions {
                 j_grid: vec![0.6, 1.0, 1.3],
