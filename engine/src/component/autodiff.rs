@@ -5,6 +5,7 @@
 //! reused on every linearization. An implicit component's states are found by a damped Newton
 //! iteration on its own residuals, with the Jacobian from the same dual passes.
 
+use super::first_order_vec;
 use super::hessian::{HessianPattern, HessianPlan, SecondOrder};
 use super::hessian_vec;
 use super::io::{Inputs, Io, Linearity, Outputs, PartialWrt};
@@ -482,7 +483,23 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
         self.write_known(values);
-        if self.colours > LANE_THRESHOLD {
+        // three to seven colours: one pass of exactly that width
+        let exact = (self.colours > LANE_THRESHOLD)
+            .then(|| {
+                first_order_vec::linearize(
+                    &self.component,
+                    inputs,
+                    self.lane_out.len(),
+                    &self.seeds,
+                    &self.reads,
+                    &self.pattern.rows,
+                    values,
+                )
+            })
+            .flatten();
+        if let Some(done) = exact {
+            done?;
+        } else if self.colours > LANE_THRESHOLD {
             for first in (0..self.colours).step_by(LANES) {
                 self.seed_lanes(inputs, first);
                 self.component.compute(
@@ -1023,6 +1040,52 @@ mod tests {
         let mut q = AutoDiff::implicit(Quadratic { h: None }).unwrap();
         check_hessian(&mut q, &[2.0, -8.0, 6.0], &[3.0], &[1.5]);
         assert!(q.second_order_passes() > 0);
+    }
+
+    /// y = x₀x₁ + x₂x₃x₄ + sin x₀: one row over five scalar inputs, so five colours, taken
+    /// by one pass five lanes wide.
+    struct FiveInputs {
+        h: Option<([Input; 5], Output)>,
+    }
+
+    impl ExplicitComponent for FiveInputs {
+        fn setup(&mut self, io: &mut Io) {
+            let x = ["x0", "x1", "x2", "x3", "x4"].map(|n| io.add_input(n, VarSpec::scalar(1.0)));
+            let y = io.add_output("y", VarSpec::scalar(0.0));
+            self.h = Some((x, y));
+        }
+        fn compute<S: Scalar>(
+            &self,
+            i: &Inputs<S>,
+            o: &mut Outputs<S>,
+        ) -> Result<(), ComputeError> {
+            let (x, y) = self.h.unwrap();
+            let v = x.map(|h| i.scalar(h));
+            o.set(y, v[0] * v[1] + v[2] * v[3] * v[4] + v[0].sin());
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn a_pass_as_wide_as_the_colours_gives_the_analytic_partials() {
+        let mut d = AutoDiff::explicit(FiveInputs { h: None }).unwrap();
+        assert_eq!(d.pattern().colours, 5);
+        let x = [0.7, -1.3, 2.1, 0.4, -0.9];
+        let mut jac = vec![0.0; 5];
+        d.linearize(&x, &[], &mut jac).unwrap();
+        let exact = [
+            x[1] + x[0].cos(),
+            x[0],
+            x[3] * x[4],
+            x[2] * x[4],
+            x[2] * x[3],
+        ];
+        let by_column: Vec<f64> = (0..5)
+            .map(|c| jac[d.pattern().cols.iter().position(|&k| k == c).unwrap()])
+            .collect();
+        for (got, want) in by_column.iter().zip(exact) {
+            assert!((got - want).abs() <= 1e-15 * want.abs(), "{got} vs {want}");
+        }
     }
 
     /// A component that asks for its Hessian in one vector pass.

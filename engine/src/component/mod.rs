@@ -9,6 +9,7 @@
 //! linearizes by seeding dual numbers, one pass per column colour of the declared sparsity.
 
 mod autodiff;
+mod first_order_vec;
 mod hessian;
 mod hessian_vec;
 mod inner_solve;
