@@ -5,12 +5,11 @@
 //! reused on every linearization. An implicit component's states are found by a damped Newton
 //! iteration on its own residuals, with the Jacobian from the same dual passes.
 
-use super::first_order_vec;
 use super::hessian::{HessianPattern, HessianPlan, SecondOrder};
-use super::hessian_vec;
 use super::io::{Inputs, Io, Linearity, Outputs, PartialWrt};
 use super::sparsity::{Pattern, Sparsity};
 use super::traits::{ComputeError, Discipline, ExplicitComponent, ImplicitComponent, Kind};
+use super::wide_pass::{self, Seeding};
 use nalgebra::{Const, U1};
 use nalgebra::{DMatrix, DVector};
 use num_dual::{Derivative, Dual64, DualSVec64, HyperDual64};
@@ -486,11 +485,14 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         // three to seven colours: one pass of exactly that width
         let exact = (self.colours > LANE_THRESHOLD)
             .then(|| {
-                first_order_vec::linearize(
-                    &self.component,
+                let seeding = Seeding {
                     inputs,
-                    self.lane_out.len(),
-                    &self.seeds,
+                    n_out: self.lane_out.len(),
+                    seeds: &self.seeds,
+                };
+                wide_pass::linearize(
+                    &self.component,
+                    &seeding,
                     &self.reads,
                     &self.pattern.rows,
                     values,
@@ -556,11 +558,14 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         values.fill(0.0);
         let plan = self.plan();
         if plan.passes.len() > 1 && self.component.hessian_in_one_pass() {
-            let vector = hessian_vec::weighted_hessian(
-                &self.component,
+            let seeding = Seeding {
                 inputs,
-                self.hyper_out.len(),
-                &self.hyper_seeds,
+                n_out: self.hyper_out.len(),
+                seeds: &self.hyper_seeds,
+            };
+            let vector = wide_pass::weighted_hessian(
+                &self.component,
+                &seeding,
                 &plan.passes,
                 weights,
                 values,

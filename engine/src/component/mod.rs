@@ -9,14 +9,13 @@
 //! linearizes by seeding dual numbers, one pass per column colour of the declared sparsity.
 
 mod autodiff;
-mod first_order_vec;
 mod hessian;
-mod hessian_vec;
 mod inner_solve;
 mod io;
 mod sparsity;
 mod staged;
 mod traits;
+mod wide_pass;
 
 pub use autodiff::AutoDiff;
 pub use hessian::HessianPattern;
