@@ -482,33 +482,32 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
         self.write_known(values);
-        // three to seven colours: one pass of exactly that width
-        let exact = (self.colours > LANE_THRESHOLD)
-            .then(|| {
-                let seeding = Seeding {
-                    inputs,
-                    n_out: self.lane_out.len(),
-                    seeds: &self.seeds,
-                };
-                wide_pass::linearize(
-                    &self.component,
-                    &seeding,
-                    &self.reads,
-                    &self.pattern.rows,
-                    values,
-                )
-            })
-            .flatten();
-        if let Some(done) = exact {
-            done?;
-        } else if self.colours > LANE_THRESHOLD {
-            for first in (0..self.colours).step_by(LANES) {
-                self.seed_lanes(inputs, first);
-                self.component.compute(
-                    &Inputs::new(&self.lane_in),
-                    &mut Outputs::new(&mut self.lane_out),
-                )?;
-                self.harvest_lanes(first, values);
+        if self.colours > LANE_THRESHOLD {
+            let seeding = Seeding {
+                inputs,
+                n_out: self.lane_out.len(),
+                seeds: &self.seeds,
+            };
+            // three to seven colours: one pass of exactly that width; else eight lanes a pass
+            let wide = wide_pass::linearize(
+                &self.component,
+                &seeding,
+                &self.reads,
+                &self.pattern.rows,
+                values,
+            );
+            match wide {
+                Some(done) => done?,
+                None => {
+                    for first in (0..self.colours).step_by(LANES) {
+                        self.seed_lanes(inputs, first);
+                        self.component.compute(
+                            &Inputs::new(&self.lane_in),
+                            &mut Outputs::new(&mut self.lane_out),
+                        )?;
+                        self.harvest_lanes(first, values);
+                    }
+                }
             }
         } else {
             for k in 0..self.colours {

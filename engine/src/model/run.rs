@@ -1,6 +1,7 @@
 //! Running the model: the execution sequence, with each coupled block handed to its solver.
 
-use super::{ExecutionStep, Model, ModelCore};
+use super::{ExecutionStep, Model, ModelCore, Slot};
+use crate::component::ComputeError;
 use crate::error::EvalError;
 use serde::Serialize;
 
@@ -61,27 +62,7 @@ impl ModelCore {
     pub fn linearize_component(&mut self, c: usize) -> Result<(), EvalError> {
         self.gather(c);
         let range = self.output_range(c);
-        let slot = &mut self.slots[c];
-        slot.linearizations += 1;
-        let result =
-            slot.discipline
-                .linearize(&slot.inputs, &self.values[range], &mut slot.partials);
-        result.map_err(|e| self.eval_error(c, e.message))
-    }
-
-    /// `Σᵢ wᵢ ∇² rᵢ` of a component at the current values, on its Hessian pattern.
-    pub fn weighted_hessian_component(
-        &mut self,
-        c: usize,
-        weights: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), EvalError> {
-        self.gather(c);
-        let range = self.output_range(c);
-        let slot = &mut self.slots[c];
-        let result =
-            slot.discipline
-                .weighted_hessian(&slot.inputs, &self.values[range], weights, out);
+        let result = self.slots[c].linearize_gathered(&self.values[range]);
         result.map_err(|e| self.eval_error(c, e.message))
     }
 
@@ -153,5 +134,15 @@ impl Model {
     pub fn set_source(&mut self, source: usize, values: &[f64]) {
         let s = &self.core.sources[source];
         self.core.values[s.offset..s.offset + s.size].copy_from_slice(values);
+    }
+}
+
+impl Slot {
+    /// Linearizes the discipline on its gathered inputs and its `outputs` into `partials`,
+    /// counting the linearization.
+    pub(crate) fn linearize_gathered(&mut self, outputs: &[f64]) -> Result<(), ComputeError> {
+        self.linearizations += 1;
+        self.discipline
+            .linearize(&self.inputs, outputs, &mut self.partials)
     }
 }

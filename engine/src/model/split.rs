@@ -101,11 +101,7 @@ impl Job<'_> {
                 slot.discipline
                     .weighted_hessian(&slot.inputs, self.outputs, weights, out)
             }
-            None => {
-                slot.linearizations += 1;
-                slot.discipline
-                    .linearize(&slot.inputs, self.outputs, &mut slot.partials)
-            }
+            None => slot.linearize_gathered(self.outputs),
         };
         self.seconds = clock.elapsed().as_secs_f64();
     }
