@@ -283,3 +283,25 @@ optimizer: { type: ipm, tolerance: 1.0e-9 }
     assert!(e.contains("no bounds to keep between the nodes"), "{e}");
     assert!(e.contains("test.yaml:22"), "{e}");
 }
+
+/// `ref0` on a state and a control (Dymos's offset: scaled = (value − ref0)/(ref − ref0)) moves
+/// what the interior point sees, not the optimum; `ref0` equal to `ref` is refused where it
+/// is written.
+#[test]
+fn an_offset_in_the_scaling_keeps_the_brachistochrones_optimum() {
+    let (plain, _) = tf(&[]);
+    let (offset, _) = tf(&[
+        "phase.states.y={rate: ydot, initial: 10.0, final: 5.0, guess: [10.0, 5.0], ref0: 5.0, ref: 10.0}",
+        "phase.controls.theta={lower: 0.01, upper: 179.9, units: deg, guess: [5.0, 100.5], ref0: 90.0, ref: 180.0}",
+    ]);
+    assert!((offset - plain).abs() < 1e-7, "{offset} against {plain}");
+    let e = common::load(
+        "ocp/brachistochrone.yaml",
+        &["phase.states.v={rate: vdot, initial: 0.0, guess: [0.0, 9.9], ref0: 2.0, ref: 2.0}"],
+    )
+    .map(|_| ())
+    .expect_err("ref0 = ref is refused")
+    .to_string();
+    assert!(e.contains("`ref` and `ref0` must differ"), "{e}");
+    assert!(e.contains("phase.states.v.ref0"), "{e}");
+}

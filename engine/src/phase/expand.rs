@@ -134,7 +134,7 @@ fn between(
         ConstraintSpec {
             lower: s.lower.map(Values::One),
             upper: s.upper.map(Values::One),
-            reference: s.reference.map(Values::One),
+            reference: span(s.reference, s.ref0).map(Values::One),
             ..Default::default()
         },
     );
@@ -236,6 +236,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
     let mut rates = Vec::new();
     for (name, s) in &phase.states {
         let path = format!("phase.states.{name}");
+        check_span(map, &path, "state", name, s.reference, s.ref0)?;
         let mut lower = vec![s.lower.unwrap_or(f64::NEG_INFINITY); n];
         let mut upper = vec![s.upper.unwrap_or(f64::INFINITY); n];
         if let Some(v) = s.initial {
@@ -287,6 +288,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
                 upper: Some(Values::Many(upper)),
                 initial: Some(initial),
                 reference: s.reference.map(Values::One),
+                ref0: s.ref0.map(Values::One),
                 ..Default::default()
             },
         );
@@ -294,7 +296,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
             format!("{name}_defect"),
             ConstraintSpec {
                 equals: Some(Values::One(0.0)),
-                reference: s.reference.map(Values::One),
+                reference: span(s.reference, s.ref0).map(Values::One),
                 ..Default::default()
             },
         );
@@ -311,6 +313,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
         .collect();
     for (name, c) in &phase.controls {
         let path = format!("phase.controls.{name}");
+        check_span(map, &path, "control", name, c.reference, c.ref0)?;
         // a held control is one value per segment, spread to the nodes by `phase.hold`
         let radau = matches!(phase.transcription, TranscriptionSpec::Radau { .. });
         let (dv, size, at) = if c.hold {
@@ -367,6 +370,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
                 initial: Some(initial),
                 units: c.units.clone(),
                 reference: c.reference.map(Values::One),
+                ref0: c.ref0.map(Values::One),
                 ..Default::default()
             },
         );
@@ -484,4 +488,38 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
 /// Where a phase state's rate is declared (for "no such output" errors).
 pub(crate) fn rate_location(map: &SourceMap, state: &str) -> Location {
     map.locate(&format!("phase.states.{state}.rate"))
+}
+
+/// The scale of a difference of a quantity scaled by `ref` and `ref0` (its defects, and the
+/// polynomial's values between the nodes, whose constraints take no offset): `ref − ref0`,
+/// `ref` alone when there is no `ref0`, and `1 − ref0` when there is no `ref`, as OpenMDAO
+/// defaults `ref` to 1.
+fn span(reference: Option<f64>, ref0: Option<f64>) -> Option<f64> {
+    match ref0 {
+        None => reference,
+        Some(z) => Some(reference.unwrap_or(1.0) - z),
+    }
+}
+
+/// A `ref0` that leaves nothing to scale by (equal to `ref`, or not finite) is refused where
+/// it is written.
+fn check_span(
+    map: &SourceMap,
+    path: &str,
+    kind: &str,
+    name: &str,
+    reference: Option<f64>,
+    ref0: Option<f64>,
+) -> Result<(), SetupError> {
+    match (ref0, span(reference, ref0)) {
+        (Some(z), Some(d)) if !(d != 0.0 && d.is_finite() && z.is_finite()) => Err(bad(
+            map,
+            &format!("{path}.ref0"),
+            format!(
+                "{kind} `{name}`: `ref` and `ref0` must differ and be finite, found ref = {}, ref0 = {z}",
+                reference.unwrap_or(1.0)
+            ),
+        )),
+        _ => Ok(()),
+    }
 }

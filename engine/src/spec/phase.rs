@@ -227,9 +227,15 @@ pub struct StateSpec {
     /// Units of the state.
     #[serde(default)]
     pub units: Option<String>,
-    /// Scaling reference (the state's typical magnitude).
+    /// Scaling reference (the state's typical magnitude): the value that scales to 1.
     #[serde(default, rename = "ref")]
     pub reference: Option<f64>,
+    /// The value that scales to 0 (Dymos's and OpenMDAO's `ref0`; `ref` is then 1 unless
+    /// given). The state is optimized as `(value − ref0)/(ref − ref0)`, and its defects are
+    /// scaled by `ref − ref0`. An offset matters to an interior point, whose push off a bound
+    /// is relative to the bound's scaled magnitude.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ref0: Option<f64>,
     /// Points inside each collocation element, equally spaced, where the state's collocation
     /// polynomial must keep its bounds as well as at the nodes (0, the default: the nodes
     /// only). A cubic through four nodes can swing past a bound between them; these are
@@ -261,9 +267,12 @@ pub struct ControlSpec {
     /// Units the bounds and guess are written in.
     #[serde(default)]
     pub units: Option<String>,
-    /// Scaling reference.
+    /// Scaling reference: the value that scales to 1.
     #[serde(default, rename = "ref")]
     pub reference: Option<f64>,
+    /// The value that scales to 0 (as a state's `ref0`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ref0: Option<f64>,
     /// Weight `w` of a penalty `w ∫ u̇² dt` on the control's rate, added to the objective, with
     /// `u` in the control's `units`.
     #[serde(default)]

@@ -5,6 +5,12 @@
 //! the observer as raw pointers whose lifetimes are erased, valid only for the duration of one
 //! solve: [`Bridge::detach`] clears them as soon as pounce returns, and every callback checks
 //! them, so a handle pounce might keep can never reach a dangling problem.
+//!
+//! IPOPT's user scaling multiplies the variables and has no offset, so a problem's `x_adder`
+//! (OpenMDAO's `adder`, `−ref0`) is applied here: pounce's variables are `x + adder`, and every
+//! callback shifts them back. The optimizer then sees `(x + adder)·scaler`, as OpenMDAO's
+//! drivers do, which matters to an interior point: its bound push and relaxation are relative
+//! to the scaled bounds' magnitude.
 
 use crate::error::EvalError;
 use crate::nlp::{Duals, Nlp};
@@ -38,6 +44,10 @@ pub(super) struct Bridge {
     x0: Vec<f64>,
     duals: Option<Duals>,
     use_scaling: bool,
+    /// the variables' offset (`x_adder`), when any is nonzero
+    shift: Option<Vec<f64>>,
+    /// the unshifted variables of the current callback
+    unshifted: Vec<f64>,
     pub function_evaluations: usize,
     pub gradient_evaluations: usize,
     pub last_error: Option<EvalError>,
@@ -72,6 +82,11 @@ impl Bridge {
             None
         };
         let scaling = nlp.scaling();
+        let shift = scaling
+            .x_adder
+            .iter()
+            .any(|&a| a != 0.0)
+            .then(|| scaling.x_adder.clone());
         let use_scaling = scaling.f_scaler != 1.0
             || scaling.x_scaler.iter().any(|&s| s != 1.0)
             || scaling.g_scaler.iter().any(|&s| s != 1.0);
@@ -96,6 +111,8 @@ impl Bridge {
             x0,
             duals,
             use_scaling,
+            shift,
+            unshifted: Vec::new(),
             function_evaluations: 0,
             gradient_evaluations: 0,
             last_error: None,
@@ -126,6 +143,49 @@ impl Bridge {
         self.nlp.map(|p| unsafe { &mut *p })
     }
 
+    /// `f(problem, x)` at pounce's point `shifted` (the problem's `x` plus the offset), its
+    /// error recorded.
+    fn at<T>(
+        &mut self,
+        shifted: &[f64],
+        f: impl FnOnce(&mut dyn Nlp, &[f64]) -> Result<T, EvalError>,
+    ) -> Option<T> {
+        let mut x = std::mem::take(&mut self.unshifted);
+        let r = {
+            let point: &[f64] = match &self.shift {
+                None => shifted,
+                Some(a) => {
+                    x.clear();
+                    x.extend(shifted.iter().zip(a).map(|(v, a)| v - a));
+                    &x
+                }
+            };
+            match self.nlp() {
+                Some(nlp) => f(nlp, point),
+                None => {
+                    self.unshifted = x;
+                    return None;
+                }
+            }
+        };
+        self.unshifted = x;
+        self.record(r)
+    }
+
+    /// `x` in pounce's variables (plus the offset), in place.
+    fn shift_in_place(&self, x: &mut [f64]) {
+        if let Some(a) = &self.shift {
+            x.iter_mut().zip(a).for_each(|(v, a)| *v += a);
+        }
+    }
+
+    /// Pounce's variables `x` back in the problem's (minus the offset), in place.
+    fn unshift_in_place(&self, x: &mut [f64]) {
+        if let Some(a) = &self.shift {
+            x.iter_mut().zip(a).for_each(|(v, a)| *v -= a);
+        }
+    }
+
     fn record<T>(&mut self, r: Result<T, EvalError>) -> Option<T> {
         match r {
             Ok(v) => Some(v),
@@ -154,8 +214,15 @@ impl TNLP for Bridge {
 
     fn get_bounds_info(&mut self, b: BoundsInfo<'_>) -> bool {
         let Some(nlp) = self.nlp() else { return false };
-        let (xl, xu) = nlp.variable_bounds();
+        let (mut xl, mut xu) = nlp.variable_bounds();
         let (gl, gu) = nlp.constraint_bounds();
+        if let Some(a) = &self.shift {
+            for bound in [&mut xl, &mut xu] {
+                for (x, a) in bound.iter_mut().zip(a) {
+                    *x += a;
+                }
+            }
+        }
         for (dst, src) in [(b.x_l, xl), (b.x_u, xu), (b.g_l, gl), (b.g_u, gu)] {
             if dst.len() != src.len() {
                 return false;
@@ -170,6 +237,7 @@ impl TNLP for Bridge {
     fn get_starting_point(&mut self, sp: StartingPoint<'_>) -> bool {
         if sp.init_x {
             sp.x.copy_from_slice(&self.x0);
+            self.shift_in_place(sp.x);
         }
         if sp.init_lambda || sp.init_z {
             let Some(d) = &self.duals else { return false };
@@ -200,21 +268,16 @@ impl TNLP for Bridge {
 
     fn eval_f(&mut self, x: &[f64], _new_x: bool) -> Option<f64> {
         self.function_evaluations += 1;
-        let r = self.nlp()?.objective(x);
-        self.record(r)
+        self.at(x, |nlp, x| nlp.objective(x))
     }
 
     fn eval_grad_f(&mut self, x: &[f64], _new_x: bool, grad: &mut [f64]) -> bool {
         self.gradient_evaluations += 1;
-        let Some(nlp) = self.nlp() else { return false };
-        let r = nlp.gradient(x, grad);
-        self.record(r).is_some()
+        self.at(x, |nlp, x| nlp.gradient(x, grad)).is_some()
     }
 
     fn eval_g(&mut self, x: &[f64], _new_x: bool, g: &mut [f64]) -> bool {
-        let Some(nlp) = self.nlp() else { return false };
-        let r = nlp.constraints(x, g);
-        self.record(r).is_some()
+        self.at(x, |nlp, x| nlp.constraints(x, g)).is_some()
     }
 
     fn eval_jac_g(&mut self, x: Option<&[f64]>, _new_x: bool, mode: SparsityRequest<'_>) -> bool {
@@ -228,9 +291,8 @@ impl TNLP for Bridge {
             }
             SparsityRequest::Values { values } => {
                 let Some(x) = x else { return false };
-                let Some(nlp) = self.nlp() else { return false };
-                let r = nlp.jacobian_values(x, values);
-                self.record(r).is_some()
+                self.at(x, |nlp, x| nlp.jacobian_values(x, values))
+                    .is_some()
             }
         }
     }
@@ -259,9 +321,10 @@ impl TNLP for Bridge {
                 let (Some(x), Some(lambda)) = (x, lambda) else {
                     return false;
                 };
-                let Some(nlp) = self.nlp() else { return false };
-                let r = nlp.hessian_values(x, obj_factor, lambda, values);
-                self.record(r).is_some()
+                self.at(x, |nlp, x| {
+                    nlp.hessian_values(x, obj_factor, lambda, values)
+                })
+                .is_some()
             }
         }
     }
@@ -284,8 +347,10 @@ impl TNLP for Bridge {
     }
 
     fn finalize_solution(&mut self, sol: Solution<'_>, _d: &IpoptData, _q: &IpoptCq) {
+        let mut x = sol.x.to_vec();
+        self.unshift_in_place(&mut x);
         self.final_iterate = Some(FinalIterate {
-            x: sol.x.to_vec(),
+            x,
             objective: sol.obj_value,
             g: sol.g.to_vec(),
             lambda: sol.lambda.to_vec(),

@@ -319,3 +319,165 @@ fn a_failure_faer_took_no_part_in_is_not_repeated_on_feral() {
         r.message
     );
 }
+
+/// min (x − 1000.5)² over x ≥ 1000 from x = 1000, with an optional offset `adder` in its
+/// scaling; it records where its objective is evaluated.
+struct FarBound {
+    adder: f64,
+    evaluated_at: Vec<f64>,
+}
+
+impl Nlp for FarBound {
+    fn num_variables(&self) -> usize {
+        1
+    }
+    fn num_constraints(&self) -> usize {
+        0
+    }
+    fn variable_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![1000.0], vec![f64::INFINITY])
+    }
+    fn constraint_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![], vec![])
+    }
+    fn initial_point(&self) -> Vec<f64> {
+        vec![1000.0]
+    }
+    fn scaling(&self) -> crate::nlp::NlpScaling {
+        let mut s = crate::nlp::NlpScaling::identity(1, 0);
+        s.x_adder[0] = self.adder;
+        s
+    }
+    fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
+        self.evaluated_at.push(x[0]);
+        Ok((x[0] - 1000.5).powi(2))
+    }
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        g[0] = 2.0 * (x[0] - 1000.5);
+        Ok(())
+    }
+    fn constraints(&mut self, _x: &[f64], _g: &mut [f64]) -> Result<(), EvalError> {
+        Ok(())
+    }
+    fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
+        (vec![], vec![])
+    }
+    fn jacobian_values(&mut self, _x: &[f64], _v: &mut [f64]) -> Result<(), EvalError> {
+        Ok(())
+    }
+    fn hessian_structure(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        Some((vec![0], vec![0]))
+    }
+    fn hessian_values(
+        &mut self,
+        _x: &[f64],
+        of: f64,
+        _l: &[f64],
+        v: &mut [f64],
+    ) -> Result<(), EvalError> {
+        v[0] = 2.0 * of;
+        Ok(())
+    }
+}
+
+#[test]
+fn a_variables_offset_is_what_the_interior_point_sees() {
+    // IPOPT pushes a start on a bound inside by bound_push·max(1, |bound|) (its bound is also
+    // relaxed by 1e-8 of that): 0.01·1000 = 10 unshifted, 0.01 once the offset −1000 puts the
+    // bound at 0
+    let mut plain = FarBound {
+        adder: 0.0,
+        evaluated_at: Vec::new(),
+    };
+    let mut shifted = FarBound {
+        adder: -1000.0,
+        evaluated_at: Vec::new(),
+    };
+    let a = solve(&mut plain, IpmSettings::default());
+    let b = solve(&mut shifted, IpmSettings::default());
+    for (r, p) in [(&a, &plain), (&b, &shifted)] {
+        assert_eq!(r.status, Status::Converged, "{}", r.message);
+        assert!((r.point.x[0] - 1000.5).abs() < 1e-7, "{:?}", r.point.x);
+        // every point the problem saw is in its own variables, inside its bound
+        assert!(
+            p.evaluated_at.iter().all(|&x| x >= 1000.0),
+            "{:?}",
+            p.evaluated_at
+        );
+    }
+    // the first evaluation is the start as given (for the scaling), the second the pushed one
+    for (p, want) in [(&plain, 1010.0), (&shifted, 1000.01)] {
+        assert_eq!(p.evaluated_at[0], 1000.0, "{:?}", p.evaluated_at);
+        assert!(
+            (p.evaluated_at[1] - want).abs() < 1e-6,
+            "{:?}",
+            p.evaluated_at
+        );
+    }
+}
+
+/// HS071 with every variable offset (scaled = x + adder).
+struct ShiftedHs071;
+
+impl Nlp for ShiftedHs071 {
+    fn num_variables(&self) -> usize {
+        Hs071.num_variables()
+    }
+    fn num_constraints(&self) -> usize {
+        Hs071.num_constraints()
+    }
+    fn variable_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        Hs071.variable_bounds()
+    }
+    fn constraint_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        Hs071.constraint_bounds()
+    }
+    fn initial_point(&self) -> Vec<f64> {
+        Hs071.initial_point()
+    }
+    fn scaling(&self) -> crate::nlp::NlpScaling {
+        let mut s = crate::nlp::NlpScaling::identity(4, 2);
+        s.x_adder = vec![-1.0, -3.0, 2.5, -5.0];
+        s.x_scaler = vec![1.0, 0.5, 2.0, 1.0];
+        s
+    }
+    fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
+        Hs071.objective(x)
+    }
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        Hs071.gradient(x, g)
+    }
+    fn constraints(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
+        Hs071.constraints(x, g)
+    }
+    fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
+        Hs071.jacobian_structure()
+    }
+    fn jacobian_values(&mut self, x: &[f64], v: &mut [f64]) -> Result<(), EvalError> {
+        Hs071.jacobian_values(x, v)
+    }
+    fn hessian_structure(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        Hs071.hessian_structure()
+    }
+    fn hessian_values(
+        &mut self,
+        x: &[f64],
+        of: f64,
+        l: &[f64],
+        v: &mut [f64],
+    ) -> Result<(), EvalError> {
+        Hs071.hessian_values(x, of, l, v)
+    }
+}
+
+#[test]
+fn hs071_with_offsets_and_scalers_reaches_its_optimum() {
+    let r = solve(&mut ShiftedHs071, IpmSettings::default());
+    assert_eq!(r.status, Status::Converged, "{}", r.message);
+    assert!((r.point.objective - 17.014017140224134).abs() < 1e-6);
+    let want = [1.0, 4.7429994, 3.8211503, 1.3794082];
+    for (a, b) in r.point.x.iter().zip(want) {
+        assert!((a - b).abs() < 1e-6, "{:?}", r.point.x);
+    }
+    assert_eq!(r.multipliers.len(), 2);
+}
