@@ -114,7 +114,7 @@ impl Problem {
         let model = build_model(&spec, registry, &source)?;
         if let Some(layout) = &phase {
             for (state, rate) in &layout.rates {
-                let is_output = model.core.find_source(rate).is_ok_and(|s| {
+                let is_output = model.core.source_index(rate).is_some_and(|s| {
                     model.core.sources[s]
                         .owner
                         .is_some_and(|o| model.core.slots[o].kind != "phase.collocation")
@@ -184,8 +184,8 @@ impl Problem {
         columns.extend(self.spec.outputs.iter().cloned());
         let series: Vec<Vec<f64>> = columns
             .iter()
-            .map(|c| match core.resolve(c) {
-                Ok(r) if r.size == layout.nodes => core.values[core.global_range(&r)].to_vec(),
+            .map(|c| match core.try_resolve(c) {
+                Some(r) if r.size == layout.nodes => core.values[core.global_range(&r)].to_vec(),
                 _ => vec![f64::NAN; layout.nodes],
             })
             .collect();
@@ -338,7 +338,7 @@ fn check_replay(
         message,
     };
     let controls: Vec<&str> = phase.controls.keys().map(String::as_str).collect();
-    let known = |name: &str| phase.states.contains_key(name) || core.resolve(name).is_ok();
+    let known = |name: &str| phase.states.contains_key(name) || core.try_resolve(name).is_some();
     let unknown = |name: &str, what: &str, path: String| {
         let names = phase
             .states

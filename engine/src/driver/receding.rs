@@ -655,7 +655,7 @@ fn finish(
     // file's guesses cannot pass for a flown trajectory
     let write = |problem: &mut Problem, hold: bool| {
         for ((name, _, _), values) in names.iter().zip(stitched) {
-            if let Ok(r) = problem.model.core.resolve(name) {
+            if let Some(r) = problem.model.core.try_resolve(name) {
                 let g = problem.model.core.global_range(&r);
                 let mut last = f64::NAN;
                 for (dst, &v) in problem.model.core.values[g].iter_mut().zip(values) {

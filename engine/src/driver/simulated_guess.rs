@@ -56,7 +56,7 @@ pub fn simulate_horizon(
     let core = &problem.model.core;
     let mut out = IndexMap::new();
     for name in names {
-        if let Ok(r) = core.resolve(name) {
+        if let Some(r) = core.try_resolve(name) {
             let values = core.values[core.global_range(&r)].to_vec();
             if values.iter().all(|v| v.is_finite()) {
                 out.insert(name.clone(), values);

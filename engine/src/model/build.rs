@@ -409,7 +409,7 @@ pub fn build_model(
     let dv_names: Vec<usize> = spec
         .design_variables
         .keys()
-        .filter_map(|n| core.find_source(n.split('[').next().unwrap_or(n)).ok())
+        .filter_map(|n| core.source_index(n.split('[').next().unwrap_or(n)))
         .collect();
     let warnings = (0..independents)
         .filter(|&s| !given[s] && !dv_names.contains(&s))

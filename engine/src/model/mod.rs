@@ -174,19 +174,34 @@ impl ModelCore {
         &self.values[src.offset..src.offset + src.size]
     }
 
-    /// Finds a source by its name or any alias, with close names if there is none.
-    pub fn find_source(&self, name: &str) -> Result<usize, Vec<String>> {
-        if let Some(i) = self
-            .sources
+    /// The source of this name or alias, if any (without the close names of
+    /// [`find_source`](Self::find_source), for a caller that only asks whether it exists).
+    pub fn source_index(&self, name: &str) -> Option<usize> {
+        self.sources
             .iter()
             .position(|s| s.name == name || s.aliases.iter().any(|a| a == name))
-        {
+    }
+
+    /// Finds a source by its name or any alias, with close names if there is none.
+    pub fn find_source(&self, name: &str) -> Result<usize, Vec<String>> {
+        if let Some(i) = self.source_index(name) {
             return Ok(i);
         }
         let names = self.sources.iter().flat_map(|s| {
             std::iter::once(s.name.as_str()).chain(s.aliases.iter().map(String::as_str))
         });
         Err(crate::error::suggest(name, names))
+    }
+
+    /// Resolves `name` or `name[i]` to a source range, if it names one (without the close names
+    /// of [`resolve`](Self::resolve)'s error, for a caller that only probes).
+    pub fn try_resolve(&self, name: &str) -> Option<VarRef> {
+        let base = name
+            .strip_suffix(']')
+            .and_then(|s| s.split_once('['))
+            .map_or(name, |(b, _)| b);
+        self.source_index(base)?;
+        self.resolve(name).ok()
     }
 
     /// Resolves `name` or `name[i]` to a source range.

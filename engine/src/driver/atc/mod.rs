@@ -186,13 +186,13 @@ fn element_analysis(
         build_model(&p, registry, map)?
     };
     s.inputs
-        .retain(|name, _| probe.core.find_source(name).is_ok());
+        .retain(|name, _| probe.core.source_index(name).is_some());
     let model = build_model(&s, registry, map)?;
     Ok((s, model))
 }
 
 fn source_is_free(model: &Model, name: &str) -> Option<bool> {
-    let s = model.core.find_source(name).ok()?;
+    let s = model.core.source_index(name)?;
     Some(model.core.sources[s].owner.is_none())
 }
 
@@ -367,7 +367,7 @@ impl AtcPlan {
                             .iter()
                             .find_map(|&c| {
                                 let (_, m) = analyses[c].as_ref()?;
-                                m.core.resolve(l).ok().map(|r| r.size)
+                                m.core.try_resolve(l).map(|r| r.size)
                             })
                             .unwrap_or(1);
                         let b = bounds_of(l);

@@ -306,7 +306,7 @@ fn write_into_phase(problem: &mut Problem, columns: &[String], rows: &[Vec<f64>]
             ),
         ];
         for (n, values) in candidates {
-            if let Ok(r) = core.resolve(&n) {
+            if let Some(r) = core.try_resolve(&n) {
                 if r.size == values.len() && r.source < core.independents {
                     let g = core.global_range(&r);
                     core.values[g].copy_from_slice(&values);

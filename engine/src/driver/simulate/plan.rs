@@ -145,7 +145,7 @@ impl SimulationPlan {
             .states
             .keys()
             .chain(phase.controls.keys())
-            .filter(|n| probe.core.resolve(n).is_err())
+            .filter(|n| probe.core.try_resolve(n).is_none())
             .collect();
         if !unread.is_empty() {
             let exprs: Vec<String> = unread.iter().map(|n| format!("{n}__read = {n}")).collect();
@@ -371,7 +371,7 @@ impl SimulationPlan {
         let outputs = original
             .outputs
             .iter()
-            .filter_map(|n| core.resolve(n).ok().filter(|r| r.size == 1))
+            .filter_map(|n| core.try_resolve(n).filter(|r| r.size == 1))
             .collect();
         // the model starts at the initial states and controls
         for s in &states {
