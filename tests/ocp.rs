@@ -305,3 +305,23 @@ fn an_offset_in_the_scaling_keeps_the_brachistochrones_optimum() {
     assert!(e.contains("`ref` and `ref0` must differ"), "{e}");
     assert!(e.contains("phase.states.v.ref0"), "{e}");
 }
+
+/// `defect_ref` scales a state's defects alone (Dymos's option): the optimum is the same, and a
+/// scale that is not positive is refused where it is written.
+#[test]
+fn a_defect_reference_keeps_the_brachistochrones_optimum() {
+    let (plain, _) = tf(&[]);
+    let (scaled, _) = tf(&[
+        "phase.states.x={rate: xdot, initial: 0.0, final: 10.0, guess: [0.0, 10.0], ref: 10.0, defect_ref: 0.1}",
+    ]);
+    assert!((scaled - plain).abs() < 1e-7, "{scaled} against {plain}");
+    let e = common::load(
+        "ocp/brachistochrone.yaml",
+        &["phase.states.v={rate: vdot, initial: 0.0, guess: [0.0, 9.9], defect_ref: -1.0}"],
+    )
+    .map(|_| ())
+    .expect_err("a negative defect_ref is refused")
+    .to_string();
+    assert!(e.contains("phase.states.v.defect_ref"), "{e}");
+    assert!(e.contains("must be positive"), "{e}");
+}

@@ -60,3 +60,20 @@ fn every_problem_loads_and_runs() {
         assert!(accepted, "{rel}: {} ({})", r.status, r.message);
     }
 }
+
+/// `try_resolve` (the quiet probe) finds exactly what `resolve` finds, indexed or not, and
+/// nothing where `resolve` reports an error.
+#[test]
+fn the_quiet_probe_agrees_with_resolve() {
+    let p = common::load("ocp/brachistochrone.yaml", &[]).expect("loads");
+    let core = &p.model.core;
+    for name in [
+        "x", "xdot", "theta", "x[0]", "x[30]", "x[31]", "nope", "x[one]", "time",
+    ] {
+        let quiet = core.try_resolve(name).map(|r| (r.source, r.start, r.size));
+        let loud = core.resolve(name).ok().map(|r| (r.source, r.start, r.size));
+        assert_eq!(quiet, loud, "{name}");
+    }
+    assert!(core.try_resolve("x").is_some() && core.try_resolve("nope").is_none());
+    assert!(core.resolve("xdott").unwrap_err().contains("did you mean"));
+}

@@ -237,6 +237,13 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
     for (name, s) in &phase.states {
         let path = format!("phase.states.{name}");
         check_span(map, &path, "state", name, s.reference, s.ref0)?;
+        if let Some(d) = s.defect_ref.filter(|d| !(d.is_finite() && *d > 0.0)) {
+            return Err(bad(
+                map,
+                &format!("{path}.defect_ref"),
+                format!("state `{name}`: `defect_ref` must be positive and finite, found {d}"),
+            ));
+        }
         let mut lower = vec![s.lower.unwrap_or(f64::NEG_INFINITY); n];
         let mut upper = vec![s.upper.unwrap_or(f64::INFINITY); n];
         if let Some(v) = s.initial {
@@ -296,7 +303,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
             format!("{name}_defect"),
             ConstraintSpec {
                 equals: Some(Values::One(0.0)),
-                reference: span(s.reference, s.ref0).map(Values::One),
+                reference: s.defect_ref.or(span(s.reference, s.ref0)).map(Values::One),
                 ..Default::default()
             },
         );

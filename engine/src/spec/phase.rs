@@ -236,6 +236,10 @@ pub struct StateSpec {
     /// is relative to the bound's scaled magnitude.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ref0: Option<f64>,
+    /// The scale of the state's defect constraints (Dymos's `defect_ref`; default `ref − ref0`,
+    /// or `ref`, or none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub defect_ref: Option<f64>,
     /// Points inside each collocation element, equally spaced, where the state's collocation
     /// polynomial must keep its bounds as well as at the nodes (0, the default: the nodes
     /// only). A cubic through four nodes can swing past a bound between them; these are
