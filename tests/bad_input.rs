@@ -338,3 +338,50 @@ driver:
     let e = err(&file("{ solve: { yy: u } }"));
     assert!(e.contains("`yy` is not a state or variable"), "{e}");
 }
+
+/// An optimizer's settings are checked at load, where they are written: a misspelled IPOPT
+/// option (against pounce's registry), a value of the wrong kind or out of IPOPT's range, and
+/// a bad field of the optimizer's own.
+#[test]
+fn bad_optimizer_settings_are_located_at_load() {
+    let with = |optimizer: &str| {
+        err(&format!(
+            "{SELLAR_HEAD}objective: obj\noptimizer: {optimizer}\n"
+        ))
+    };
+    let e = with("{ type: ipm, options: { bound_pushh: 0.1 } }");
+    assert!(e.contains("test.yaml:10"), "{e}");
+    assert!(e.contains("unknown IPOPT option `bound_pushh`"), "{e}");
+    assert!(e.contains("`bound_push`"), "{e}");
+    let e = with("{ type: ipm, options: { mu_init: fast } }");
+    assert!(e.contains("`mu_init` takes a number"), "{e}");
+    let e = with("{ type: ipm, options: { max_iter: -3 } }");
+    assert!(e.contains("`max_iter` must be ≥ 0, found -3"), "{e}");
+    let e = with("{ type: ipm, options: { mu_strategy: adaptve } }");
+    assert!(e.contains("did you mean `adaptive`"), "{e}");
+    let e = with("{ type: ipm, tolerance: 0.0 }");
+    assert!(
+        e.contains("optimizer.tolerance") && e.contains("positive"),
+        "{e}"
+    );
+    let e = with("{ type: sqp, tolerance: -1.0 }");
+    assert!(
+        e.contains("optimizer `sqp`") && e.contains("tolerance"),
+        "{e}"
+    );
+}
+
+/// A number is given to IPOPT as the kind of option it is: `mu_init: 1` is a real number and
+/// `max_iter: 4.0` a whole one, where they used to fail the solve.
+#[test]
+fn an_option_takes_its_registered_kind_of_number() {
+    let r = common::run(
+        "ocp/brachistochrone.yaml",
+        &[
+            "optimizer.options.mu_init=1",
+            "optimizer.options.max_iter=4.0",
+        ],
+    );
+    assert_eq!(r.status, "max_iterations", "{}", r.message);
+    assert!(r.message.contains("after 4 iterations"), "{}", r.message);
+}

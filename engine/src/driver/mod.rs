@@ -109,6 +109,14 @@ impl Problem {
                     message,
                 })?;
         }
+        spec.optimizer
+            .check()
+            .map_err(|(key, message)| SetupError::Invalid {
+                location: source
+                    .locate(&key.map_or("optimizer".into(), |k| format!("optimizer.{k}"))),
+                component: None,
+                message: format!("optimizer `{}`: {message}", spec.optimizer.name()),
+            })?;
         let original = spec.clone();
         let phase = crate::phase::expand(&mut spec, &source)?;
         let model = build_model(&spec, registry, &source)?;

@@ -438,6 +438,15 @@ impl OptimizerSpec {
         }
     }
 
+    /// Checks the settings, with the failing key under `optimizer` (`tolerance`,
+    /// `options.mu_init`) when it is known.
+    pub fn check(&self) -> Result<(), (Option<String>, String)> {
+        match self {
+            OptimizerSpec::Sqp(s) => s.validate().map_err(|m| (None, m)),
+            OptimizerSpec::Ipm(s) => s.check().map_err(|(k, m)| (Some(k), m)),
+        }
+    }
+
     /// The same optimizer with its tolerances loosened by `factor` (a retry's fallback).
     pub fn loosened(&self, factor: f64) -> Self {
         let mut o = self.clone();

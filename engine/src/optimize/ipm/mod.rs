@@ -11,6 +11,7 @@
 
 mod bridge;
 mod faer_kkt;
+mod options;
 mod settings;
 
 pub use settings::{HessianMode, IpmSettings, LinearSolver};
@@ -98,15 +99,10 @@ impl Ipm {
                 .map_err(|e| fail("nlp_scaling_method", &e))?;
         }
         for (tag, v) in &s.options {
-            let r = match v {
-                serde_json::Value::String(text) => o.set_string_value(tag, text, true, false),
-                serde_json::Value::Number(x) if x.is_i64() => {
-                    o.set_integer_value(tag, x.as_i64().unwrap_or(0) as i32, true, false)
-                }
-                serde_json::Value::Number(x) => {
-                    o.set_numeric_value(tag, x.as_f64().unwrap_or(f64::NAN), true, false)
-                }
-                other => return Err(format!("ipm option `{tag}`: unusable value {other}")),
+            let r = match options::typed(tag, v).map_err(|m| format!("ipm: {m}"))? {
+                options::OptionValue::Text(text) => o.set_string_value(tag, &text, true, false),
+                options::OptionValue::Integer(k) => o.set_integer_value(tag, k, true, false),
+                options::OptionValue::Number(x) => o.set_numeric_value(tag, x, true, false),
             };
             r.map_err(|e| fail(tag, &e))?;
         }

@@ -92,36 +92,43 @@ impl Default for IpmSettings {
 impl IpmSettings {
     /// Checks that every value is usable; the message names the field and what was found.
     pub fn validate(&self) -> Result<(), String> {
+        self.check().map_err(|(_, message)| message)
+    }
+
+    /// As [`validate`](Self::validate), with the failing key under `optimizer` (`tolerance`,
+    /// `options.mu_init`), so that a file's loader can point at it. `options` are checked
+    /// against pounce's registry: their names, kinds of value, ranges and words.
+    pub fn check(&self) -> Result<(), (String, String)> {
+        let bad = |key: &str, message: String| Err((key.to_string(), message));
         for (name, v) in [
             ("tolerance", self.tolerance),
             ("constraint_tolerance", self.constraint_tolerance),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(format!("{name} must be positive and finite, found {v}"));
+                return bad(
+                    name,
+                    format!("{name} must be positive and finite, found {v}"),
+                );
             }
         }
-        if self.factor_threads == 0 {
-            return Err("factor_threads must be at least 1, found 0".into());
-        }
-        if self.model_threads == 0 {
-            return Err("model_threads must be at least 1, found 0".into());
-        }
-        if self.max_iterations == 0 {
-            return Err("max_iterations must be at least 1, found 0".into());
+        for (name, v) in [
+            ("factor_threads", self.factor_threads),
+            ("model_threads", self.model_threads),
+            ("max_iterations", self.max_iterations),
+        ] {
+            if v == 0 {
+                return bad(name, format!("{name} must be at least 1, found 0"));
+            }
         }
         if !matches!(self.mu_strategy.as_str(), "monotone" | "adaptive") {
-            return Err(format!(
-                "mu_strategy must be `monotone` or `adaptive`, found `{}`",
-                self.mu_strategy
-            ));
+            return bad(
+                "mu_strategy",
+                format!(
+                    "mu_strategy must be `monotone` or `adaptive`, found `{}`",
+                    self.mu_strategy
+                ),
+            );
         }
-        for (k, v) in &self.options {
-            if !(v.is_number() || v.is_string()) {
-                return Err(format!(
-                    "option `{k}` must be a number or a string, found {v}"
-                ));
-            }
-        }
-        Ok(())
+        super::options::check(&self.options).map_err(|(tag, m)| (format!("options.{tag}"), m))
     }
 }
