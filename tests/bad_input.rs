@@ -366,7 +366,7 @@ fn bad_optimizer_settings_are_located_at_load() {
     );
     let e = with("{ type: sqp, tolerance: -1.0 }");
     assert!(
-        e.contains("optimizer `sqp`") && e.contains("tolerance"),
+        e.contains("optimizer `sqp`") && e.contains("optimizer.tolerance"),
         "{e}"
     );
 }

@@ -112,8 +112,7 @@ impl Problem {
         spec.optimizer
             .check()
             .map_err(|(key, message)| SetupError::Invalid {
-                location: source
-                    .locate(&key.map_or("optimizer".into(), |k| format!("optimizer.{k}"))),
+                location: source.locate(&format!("optimizer.{key}")),
                 component: None,
                 message: format!("optimizer `{}`: {message}", spec.optimizer.name()),
             })?;

@@ -438,12 +438,12 @@ impl OptimizerSpec {
         }
     }
 
-    /// Checks the settings, with the failing key under `optimizer` (`tolerance`,
-    /// `options.mu_init`) when it is known.
-    pub fn check(&self) -> Result<(), (Option<String>, String)> {
+    /// Checks the settings; the error has the failing key under `optimizer` (`tolerance`,
+    /// `options.mu_init`).
+    pub fn check(&self) -> Result<(), (String, String)> {
         match self {
-            OptimizerSpec::Sqp(s) => s.validate().map_err(|m| (None, m)),
-            OptimizerSpec::Ipm(s) => s.check().map_err(|(k, m)| (Some(k), m)),
+            OptimizerSpec::Sqp(s) => s.check(),
+            OptimizerSpec::Ipm(s) => s.check(),
         }
     }
 

@@ -73,32 +73,47 @@ impl Default for SqpSettings {
 impl SqpSettings {
     /// Checks that every value is usable; the message names the field and what was found.
     pub fn validate(&self) -> Result<(), String> {
-        positive("tolerance", self.tolerance)?;
-        positive("constraint_tolerance", self.constraint_tolerance)?;
-        positive("acceptable_tolerance", self.acceptable_tolerance)?;
+        self.check().map_err(|(_, message)| message)
+    }
+
+    /// As [`validate`](Self::validate), with the failing field's name, so that a file's loader
+    /// can point at it.
+    pub fn check(&self) -> Result<(), (String, String)> {
+        let bad = |key: &str, message: String| Err((key.to_string(), message));
+        for (name, v) in [
+            ("tolerance", self.tolerance),
+            ("constraint_tolerance", self.constraint_tolerance),
+            ("acceptable_tolerance", self.acceptable_tolerance),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return bad(
+                    name,
+                    format!("{name} must be a positive finite number, found {v}"),
+                );
+            }
+        }
         if self.max_line_search == 0 {
-            return Err("max_line_search must be at least 1, found 0".into());
+            return bad(
+                "max_line_search",
+                "max_line_search must be at least 1, found 0".into(),
+            );
         }
         if !(self.armijo > 0.0 && self.armijo < 1.0) {
-            return Err(format!("armijo must lie in (0, 1), found {}", self.armijo));
+            return bad(
+                "armijo",
+                format!("armijo must lie in (0, 1), found {}", self.armijo),
+            );
         }
         if !(self.bfgs_damping >= 0.0 && self.bfgs_damping < 1.0) {
-            return Err(format!(
-                "bfgs_damping must lie in [0, 1), found {}",
-                self.bfgs_damping
-            ));
+            return bad(
+                "bfgs_damping",
+                format!(
+                    "bfgs_damping must lie in [0, 1), found {}",
+                    self.bfgs_damping
+                ),
+            );
         }
         Ok(())
-    }
-}
-
-fn positive(name: &str, value: f64) -> Result<(), String> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(format!(
-            "{name} must be a positive finite number, found {value}"
-        ))
     }
 }
 
