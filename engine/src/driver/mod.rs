@@ -109,13 +109,21 @@ impl Problem {
                     message,
                 })?;
         }
-        spec.optimizer
-            .check()
-            .map_err(|(key, message)| SetupError::Invalid {
-                location: source.locate(&format!("optimizer.{key}")),
-                component: None,
-                message: format!("optimizer `{}`: {message}", spec.optimizer.name()),
-            })?;
+        let sub_optimizers = spec.subproblems.iter().enumerate().filter_map(|(i, sp)| {
+            let o = sp.optimizer.as_ref()?;
+            Some((format!("subproblems[{i}].optimizer"), o))
+        });
+        for (at, optimizer) in
+            std::iter::once(("optimizer".to_string(), &spec.optimizer)).chain(sub_optimizers)
+        {
+            optimizer
+                .check()
+                .map_err(|(key, message)| SetupError::Invalid {
+                    location: source.locate(&format!("{at}.{key}")),
+                    component: None,
+                    message: format!("optimizer `{}`: {message}", optimizer.name()),
+                })?;
+        }
         let original = spec.clone();
         let phase = crate::phase::expand(&mut spec, &source)?;
         let model = build_model(&spec, registry, &source)?;
