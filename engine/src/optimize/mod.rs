@@ -6,6 +6,7 @@
 
 mod executor;
 mod ipm;
+mod settings_check;
 mod sqp;
 
 pub use executor::{run, IterationTable, Observer, SilentObserver};

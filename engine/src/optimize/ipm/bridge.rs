@@ -216,13 +216,8 @@ impl TNLP for Bridge {
         let Some(nlp) = self.nlp() else { return false };
         let (mut xl, mut xu) = nlp.variable_bounds();
         let (gl, gu) = nlp.constraint_bounds();
-        if let Some(a) = &self.shift {
-            for bound in [&mut xl, &mut xu] {
-                for (x, a) in bound.iter_mut().zip(a) {
-                    *x += a;
-                }
-            }
-        }
+        self.shift_in_place(&mut xl);
+        self.shift_in_place(&mut xu);
         for (dst, src) in [(b.x_l, xl), (b.x_u, xu), (b.g_l, gl), (b.g_u, gu)] {
             if dst.len() != src.len() {
                 return false;

@@ -99,35 +99,24 @@ impl IpmSettings {
     /// `options.mu_init`), so that a file's loader can point at it. `options` are checked
     /// against pounce's registry: their names, kinds of value, ranges and words.
     pub fn check(&self) -> Result<(), (String, String)> {
-        let bad = |key: &str, message: String| Err((key.to_string(), message));
-        for (name, v) in [
+        use crate::optimize::settings_check::{at_least_one, failure, positive};
+        positive(&[
             ("tolerance", self.tolerance),
             ("constraint_tolerance", self.constraint_tolerance),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return bad(
-                    name,
-                    format!("{name} must be positive and finite, found {v}"),
-                );
-            }
-        }
-        for (name, v) in [
+        ])?;
+        at_least_one(&[
             ("factor_threads", self.factor_threads),
             ("model_threads", self.model_threads),
             ("max_iterations", self.max_iterations),
-        ] {
-            if v == 0 {
-                return bad(name, format!("{name} must be at least 1, found 0"));
-            }
-        }
+        ])?;
         if !matches!(self.mu_strategy.as_str(), "monotone" | "adaptive") {
-            return bad(
+            return Err(failure(
                 "mu_strategy",
                 format!(
                     "mu_strategy must be `monotone` or `adaptive`, found `{}`",
                     self.mu_strategy
                 ),
-            );
+            ));
         }
         super::options::check(&self.options).map_err(|(tag, m)| (format!("options.{tag}"), m))
     }

@@ -209,31 +209,41 @@ fn the_iteration_limit_is_a_status() {
 
 /// HS071 with a fault: a NaN in its Hessian at one evaluation (the faer backend then refuses
 /// the KKT matrix, and the solve is taken again from the start on FERAL, where the Hessian is
-/// finite again), or constraints that cannot be evaluated away from the start.
-struct Faulty {
+/// finite again), or constraints that cannot be evaluated away from the start; or with every
+/// variable offset and scaled (scaled = (x + adder)·scaler).
+#[derive(Default)]
+struct Hs071Variant {
     nan_hessian_at: Option<usize>,
     only_at_start: bool,
     hessians: usize,
+    scaling: Option<crate::nlp::NlpScaling>,
 }
 
-impl Faulty {
+impl Hs071Variant {
     fn nan_hessian_at(call: usize) -> Self {
         Self {
             nan_hessian_at: Some(call),
-            only_at_start: false,
-            hessians: 0,
+            ..Default::default()
         }
     }
     fn unevaluable_away_from_start() -> Self {
         Self {
-            nan_hessian_at: None,
             only_at_start: true,
-            hessians: 0,
+            ..Default::default()
+        }
+    }
+    fn offset_and_scaled() -> Self {
+        let mut s = crate::nlp::NlpScaling::identity(4, 2);
+        s.x_adder = vec![-1.0, -3.0, 2.5, -5.0];
+        s.x_scaler = vec![1.0, 0.5, 2.0, 1.0];
+        Self {
+            scaling: Some(s),
+            ..Default::default()
         }
     }
 }
 
-impl Nlp for Faulty {
+impl Nlp for Hs071Variant {
     fn num_variables(&self) -> usize {
         Hs071.num_variables()
     }
@@ -248,6 +258,9 @@ impl Nlp for Faulty {
     }
     fn initial_point(&self) -> Vec<f64> {
         Hs071.initial_point()
+    }
+    fn scaling(&self) -> crate::nlp::NlpScaling {
+        self.scaling.clone().unwrap_or_else(|| Hs071.scaling())
     }
     fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
         Hs071.objective(x)
@@ -289,7 +302,7 @@ impl Nlp for Faulty {
 
 #[test]
 fn a_solve_that_fails_on_faer_is_taken_again_on_feral() {
-    let mut nlp = Faulty::nan_hessian_at(2);
+    let mut nlp = Hs071Variant::nan_hessian_at(2);
     let r = solve(&mut nlp, IpmSettings::default());
     assert_eq!(r.status, Status::Converged, "{}", r.message);
     assert!(
@@ -307,7 +320,7 @@ fn a_solve_that_fails_on_faer_is_taken_again_on_feral() {
 #[test]
 fn a_failure_faer_took_no_part_in_is_not_repeated_on_feral() {
     let r = solve(
-        &mut Faulty::unevaluable_away_from_start(),
+        &mut Hs071Variant::unevaluable_away_from_start(),
         IpmSettings::default(),
     );
     // a failure, which is what the fallback re-runs when faer refused a matrix
@@ -416,63 +429,12 @@ fn a_variables_offset_is_what_the_interior_point_sees() {
     }
 }
 
-/// HS071 with every variable offset (scaled = x + adder).
-struct ShiftedHs071;
-
-impl Nlp for ShiftedHs071 {
-    fn num_variables(&self) -> usize {
-        Hs071.num_variables()
-    }
-    fn num_constraints(&self) -> usize {
-        Hs071.num_constraints()
-    }
-    fn variable_bounds(&self) -> (Vec<f64>, Vec<f64>) {
-        Hs071.variable_bounds()
-    }
-    fn constraint_bounds(&self) -> (Vec<f64>, Vec<f64>) {
-        Hs071.constraint_bounds()
-    }
-    fn initial_point(&self) -> Vec<f64> {
-        Hs071.initial_point()
-    }
-    fn scaling(&self) -> crate::nlp::NlpScaling {
-        let mut s = crate::nlp::NlpScaling::identity(4, 2);
-        s.x_adder = vec![-1.0, -3.0, 2.5, -5.0];
-        s.x_scaler = vec![1.0, 0.5, 2.0, 1.0];
-        s
-    }
-    fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
-        Hs071.objective(x)
-    }
-    fn gradient(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
-        Hs071.gradient(x, g)
-    }
-    fn constraints(&mut self, x: &[f64], g: &mut [f64]) -> Result<(), EvalError> {
-        Hs071.constraints(x, g)
-    }
-    fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
-        Hs071.jacobian_structure()
-    }
-    fn jacobian_values(&mut self, x: &[f64], v: &mut [f64]) -> Result<(), EvalError> {
-        Hs071.jacobian_values(x, v)
-    }
-    fn hessian_structure(&self) -> Option<(Vec<usize>, Vec<usize>)> {
-        Hs071.hessian_structure()
-    }
-    fn hessian_values(
-        &mut self,
-        x: &[f64],
-        of: f64,
-        l: &[f64],
-        v: &mut [f64],
-    ) -> Result<(), EvalError> {
-        Hs071.hessian_values(x, of, l, v)
-    }
-}
-
 #[test]
 fn hs071_with_offsets_and_scalers_reaches_its_optimum() {
-    let r = solve(&mut ShiftedHs071, IpmSettings::default());
+    let r = solve(
+        &mut Hs071Variant::offset_and_scaled(),
+        IpmSettings::default(),
+    );
     assert_eq!(r.status, Status::Converged, "{}", r.message);
     assert!((r.point.objective - 17.014017140224134).abs() < 1e-6);
     let want = [1.0, 4.7429994, 3.8211503, 1.3794082];

@@ -79,39 +79,27 @@ impl SqpSettings {
     /// As [`validate`](Self::validate), with the failing field's name, so that a file's loader
     /// can point at it.
     pub fn check(&self) -> Result<(), (String, String)> {
-        let bad = |key: &str, message: String| Err((key.to_string(), message));
-        for (name, v) in [
+        use crate::optimize::settings_check::{at_least_one, failure, positive};
+        positive(&[
             ("tolerance", self.tolerance),
             ("constraint_tolerance", self.constraint_tolerance),
             ("acceptable_tolerance", self.acceptable_tolerance),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return bad(
-                    name,
-                    format!("{name} must be a positive finite number, found {v}"),
-                );
-            }
-        }
-        if self.max_line_search == 0 {
-            return bad(
-                "max_line_search",
-                "max_line_search must be at least 1, found 0".into(),
-            );
-        }
+        ])?;
+        at_least_one(&[("max_line_search", self.max_line_search)])?;
         if !(self.armijo > 0.0 && self.armijo < 1.0) {
-            return bad(
+            return Err(failure(
                 "armijo",
                 format!("armijo must lie in (0, 1), found {}", self.armijo),
-            );
+            ));
         }
         if !(self.bfgs_damping >= 0.0 && self.bfgs_damping < 1.0) {
-            return bad(
+            return Err(failure(
                 "bfgs_damping",
                 format!(
                     "bfgs_damping must lie in [0, 1), found {}",
                     self.bfgs_damping
                 ),
-            );
+            ));
         }
         Ok(())
     }
