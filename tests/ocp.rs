@@ -325,3 +325,50 @@ fn a_defect_reference_keeps_the_brachistochrones_optimum() {
     assert!(e.contains("phase.states.v.defect_ref"), "{e}");
     assert!(e.contains("must be positive"), "{e}");
 }
+
+/// On the NLP that CasADi's script poses (θ in radians, nothing scaled), `ipm` takes IPOPT's own
+/// iterations: 11 at 10 Radau elements of degree 3 and 15 at 100, as IPOPT 3.14 (MUMPS) through
+/// CasADi 3.8.2 takes there (`../shared/peers/ocp/brach_casadi.py --N 10` and `--N 100`,
+/// measured beside this on 2026-12-14), and the same t_f to 1e-9. The two NLPs were compared
+/// entry by entry at the start (point, constraints, Jacobian: the same to 1e-14, up to their
+/// order and the defects' sign). The file's own θ in degrees is Dymos's formulation, another
+/// NLP, and takes 12 and 16.
+#[test]
+fn the_casadi_formulation_takes_ipopts_iterations() {
+    let radians = "phase.controls.theta={lower: 1.7453292519943296e-4, upper: 3.1398473349229358, units: rad, guess: [0.08726646259971647, 1.7540558982543013]}";
+    for (segments, ipopt, tf_casadi) in [(10, 11, 1.8016031143580746), (100, 15, 1.801603122385355)]
+    {
+        let t = format!("phase.transcription={{type: radau, segments: {segments}, order: 3}}");
+        let r = common::run("ocp/brachistochrone.yaml", &[&t, radians]);
+        assert_eq!(r.status, "converged", "{segments}: {}", r.message);
+        assert_eq!(r.iterations, ipopt, "{segments} elements");
+        let f = r.objective.unwrap().value;
+        assert!((f - tf_casadi).abs() < 1e-9, "{segments}: {f}");
+    }
+}
+
+/// A free duration's `ref` (Dymos's `duration_ref`) scales what the optimizer sees, not the
+/// optimum; unscaled by default; a reference that is not positive is refused where it is
+/// written.
+#[test]
+fn a_duration_reference_keeps_the_brachistochrones_optimum() {
+    let fine = "phase.transcription={type: radau, segments: 100, order: 3}";
+    let (plain, m) = tf(&[fine]);
+    let (scaled, m_scaled) = tf(&[
+        fine,
+        "phase.duration={lower: 0.5, upper: 10.0, initial: 2.0, ref: 10.0}",
+    ]);
+    assert!((scaled - plain).abs() < 1e-7, "{scaled} against {plain}");
+    // the optimizer sees another NLP (16 iterations unscaled, 21 with the reference)
+    let iterations = |m: &serde_json::Value| m["optimizer_history"].as_array().map(Vec::len);
+    assert_ne!(iterations(&m), iterations(&m_scaled));
+    let e = common::load(
+        "ocp/brachistochrone.yaml",
+        &["phase.duration={lower: 0.5, upper: 10.0, initial: 2.0, ref: 0.0}"],
+    )
+    .map(|_| ())
+    .expect_err("a zero duration ref is refused")
+    .to_string();
+    assert!(e.contains("phase.duration.ref"), "{e}");
+    assert!(e.contains("must be positive"), "{e}");
+}

@@ -211,6 +211,7 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
             lower,
             upper,
             initial,
+            reference,
         } => {
             if !(lower > 0.0 && lower <= initial && initial <= upper) {
                 return Err(bad(
@@ -219,13 +220,20 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
                     format!("the duration needs 0 < lower ≤ initial ≤ upper, found {lower}, {initial}, {upper}"),
                 ));
             }
+            if let Some(r) = reference.filter(|r| !(r.is_finite() && *r > 0.0)) {
+                return Err(bad(
+                    map,
+                    "phase.duration.ref",
+                    format!("the duration's scaling reference must be positive, found {r}"),
+                ));
+            }
             spec.design_variables.insert(
                 "duration".into(),
                 DesignVariableSpec {
                     lower: Some(Values::One(lower)),
                     upper: Some(Values::One(upper)),
                     initial: Some(Values::One(initial)),
-                    reference: Some(Values::One(upper.max(initial))),
+                    reference: reference.map(Values::One),
                     ..Default::default()
                 },
             );

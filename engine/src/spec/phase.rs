@@ -199,6 +199,10 @@ pub enum DurationSpec {
         upper: f64,
         /// Starting value.
         initial: f64,
+        /// Scaling reference, s: the duration that scales to 1 (Dymos's `duration_ref`). None
+        /// by default, so the optimizer sees seconds, as Dymos's and CasADi's do.
+        #[serde(default, rename = "ref", skip_serializing_if = "Option::is_none")]
+        reference: Option<f64>,
     },
 }
 
