@@ -19,7 +19,7 @@ phase:
         exprs:
           - "Hgp = 6356766*h/(6356766 + h)"
           - "Tatm = 216.65 + 0.001*max(Hgp - 20000, 0)"
-          - "rho = 22632.06*exp(-0.034163195*(min(Hgp, 20000) - 11000)/216.65)*(216.65/Tatm)^34.163195/(287.0531*Tatm)"
+          - "rho = 22632.06*exp(-0.03416319473631036*(min(Hgp, 20000) - 11000)/216.65)*(216.65/Tatm)^34.16319473631036/(287.0530720470647*Tatm)"
     - name: aero
       type: expr
       options:
@@ -53,18 +53,21 @@ phase:
           - "Edot = 60*0.25*1000*max(mu, 0) - P_shed - thrust*V/0.8 - 250"
           - "radius2 = x^2 + y^2"
           - "mean_energy = (E + 425.8*9.81*(h - 18288))/1.0e6/1125"
+  # the constants, bounds, start and guesses to full precision, as srhale_model.py and
+  # srhale_orbit.py give them: the orbit flies at the angle of attack's upper bound (CL = 1.1),
+  # so a bound rounded to 0.068199 moved the optimum in its eighth digit
   states:
-    x: { rate: xdot, initial: 3000.0, guess: "3000*cos(0.0110018*t)", ref: 1000.0 }
-    y: { rate: ydot, initial: 0.0, guess: "3000*sin(0.0110018*t)", ref: 1000.0 }
+    x: { rate: xdot, initial: 3000.0, guess: "3000*cos(0.011001770401075549*t)", ref: 1000.0 }
+    y: { rate: ydot, initial: 0.0, guess: "3000*sin(0.011001770401075549*t)", ref: 1000.0 }
     h: { rate: hdot, initial: 18288.0, lower: 18288.0, upper: 27432.0, guess: [18288.0], ref: 1000.0 }
-    V: { rate: Vdot, initial: 33.0053, lower: 10.0, upper: 100.0, guess: [33.0053] }
-    gamma: { rate: gammadot, initial: 0.0, lower: -0.0872664626, upper: 0.0872664626, guess: [0.0] }
-    psi: { rate: psidot, initial: 1.5707963268, guess: "pi/2 + 0.0110018*t" }
-    E: { rate: Edot, initial: 212.04e6, lower: 0.0, upper: 214.2e6, guess: "min(214.2e6, 212.04e6 + 3841*t)", ref: 1.0e6 }
+    V: { rate: Vdot, initial: 33.00531120322655, lower: 10.0, upper: 100.0, guess: [33.00531120322655] }
+    gamma: { rate: gammadot, initial: 0.0, lower: -0.08726646259971647, upper: 0.08726646259971647, guess: [0.0] }
+    psi: { rate: psidot, initial: 1.5707963267948966, guess: "pi/2 + 0.011001770401075549*t" }
+    E: { rate: Edot, initial: 212.04e6, lower: 0.0, upper: 214.2e6, guess: "min(214.2e6, 212.04e6 + 3841.053519535296*t)", ref: 1.0e6 }
   controls:
-    thrust: { hold: true, lower: 0.0, upper: 300.0, guess: [82.081], ref: 100.0 }
-    alpha: { hold: true, lower: -0.13401, upper: 0.068199, guess: [0.0681985] }
-    phi: { hold: true, lower: -0.0872664626, upper: 0.0872664626, guess: [0.0369981] }
+    thrust: { hold: true, lower: 0.0, upper: 300.0, guess: [82.08112011543993], ref: 100.0 }
+    alpha: { hold: true, lower: -0.13400735294117647, upper: 0.06819852941176473, guess: [0.06819852941176473] }
+    phi: { hold: true, lower: -0.08726646259971647, upper: 0.08726646259971647, guess: [0.0369980790654356] }
     P_shed: { hold: true, lower: 0.0, guess: [0.0], ref: 1000.0 }
   path_constraints:
     radius2: { upper: 9.0e6, ref: 1.0e6 }
