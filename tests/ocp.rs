@@ -372,3 +372,29 @@ fn a_duration_reference_keeps_the_brachistochrones_optimum() {
     assert!(e.contains("phase.duration.ref"), "{e}");
     assert!(e.contains("must be positive"), "{e}");
 }
+
+/// `optimizer.refused`: the brachistochrone's positions and speed enter its Lagrangian linearly
+/// and have no bounds, so their diagonals in the KKT matrix are zero, and faer's LBLᵀ, which
+/// cannot delay a pivot to a later supernode, refuses the first matrix. By default (`perturb`)
+/// pounce perturbs it, and judges the Hessian degenerate after three refusals; `reorder`
+/// rebuilds the ordering once to pair those rows with multipliers, after which nothing is
+/// refused, and `feral` does as much. The optimum is the same; at 1,000 Radau elements
+/// (README) the iterations fall from 34 to FERAL's 25.
+#[test]
+fn a_refused_kkt_matrix_is_reordered_or_handed_to_feral() {
+    let fine = "phase.transcription={type: radau, segments: 100, order: 3}";
+    let (plain, perturbed) = tf(&[fine]);
+    let refused = |m: &serde_json::Value| m["linear_solver"]["refused"].as_u64().unwrap();
+    assert!(refused(&perturbed) > 1, "{}", perturbed["linear_solver"]);
+    for choice in ["reorder", "feral"] {
+        let (f, m) = tf(&[fine, &format!("optimizer.refused={choice}")]);
+        assert!((f - plain).abs() < 1e-9, "{choice}: {f} against {plain}");
+        assert_eq!(refused(&m), 1, "{choice}: {}", m["linear_solver"]);
+        assert_eq!(m["linear_solver"]["feral_factorizations"], 0, "{choice}");
+    }
+    let e = common::load("ocp/brachistochrone.yaml", &["optimizer.refused=delay"])
+        .map(|_| ())
+        .expect_err("an unknown choice is refused")
+        .to_string();
+    assert!(e.contains("`delay`") && e.contains("perturb"), "{e}");
+}

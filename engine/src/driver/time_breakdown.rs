@@ -27,6 +27,9 @@ pub struct TimeBreakdown {
     pub factor_time_s: f64,
     /// Unperturbed trials taken as wrong without a factorization (`skip_unperturbed_trials`).
     pub skipped_trials: usize,
+    /// Matrices the faer LBLᵀ refused, and of those the ones FERAL factored in its place.
+    pub refused: usize,
+    pub feral_factorizations: usize,
     /// Solves with the factors.
     pub linear_solves: usize,
     /// Their wall time, s.
@@ -54,6 +57,8 @@ impl TimeBreakdown {
         self.factorizations += count("factorizations");
         self.factor_time_s += secs("factor_time_s");
         self.skipped_trials += count("skipped_trials");
+        self.refused += count("refused");
+        self.feral_factorizations += count("feral_factorizations");
         self.linear_solves += count("solves");
         self.linear_solve_time_s += secs("solve_time_s");
         self.other_time_s = self.wall_time_s
@@ -104,13 +109,17 @@ mod tests {
         let one = json!({
             "model_time_s": 0.1, "jacobian_time_s": 0.2, "hessian_time_s": 0.3,
             "linear_solver": {"factorizations": 4, "factor_time_s": 0.15, "solves": 6,
-                              "solve_time_s": 0.05, "skipped_trials": 3}
+                              "solve_time_s": 0.05, "skipped_trials": 3, "refused": 2,
+                              "feral_factorizations": 1}
         });
         t.add(1.0, &one);
         // a solve by an optimizer without a linear solver adds its wall time only
         t.add(0.5, &json!({"model_time_s": 0.1, "linear_solver": null}));
         assert_eq!((t.solves, t.factorizations, t.linear_solves), (2, 4, 6));
-        assert_eq!(t.skipped_trials, 3);
+        assert_eq!(
+            (t.skipped_trials, t.refused, t.feral_factorizations),
+            (3, 2, 1)
+        );
         assert!((t.model_time_s - 0.2).abs() < 1e-12);
         assert!((t.other_time_s - (1.5 - 0.2 - 0.2 - 0.3 - 0.15 - 0.05)).abs() < 1e-12);
         let line = t.summary();

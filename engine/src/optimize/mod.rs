@@ -143,6 +143,11 @@ pub struct LinearSolverCounts {
     pub wrong_inertia: usize,
     /// Unperturbed trials taken as wrong without factoring them (`skip_unperturbed_trials`).
     pub skipped_trials: usize,
+    /// Matrices the LBLᵀ refused (a pivot too small to take inside its supernode, or a solve
+    /// whose backward error stayed too large).
+    pub refused: usize,
+    /// Of those, the ones factored by FERAL in its place (counted in `factorizations`).
+    pub feral_factorizations: usize,
     /// Order of the last system factored.
     pub dimension: usize,
     /// Nonzeros of its factor L.

@@ -14,7 +14,7 @@ mod faer_kkt;
 mod options;
 mod settings;
 
-pub use settings::{HessianMode, IpmSettings, LinearSolver};
+pub use settings::{HessianMode, IpmSettings, LinearSolver, RefusedMatrix};
 
 use super::{
     IterationRecord, LinearSolverCounts, Optimizer, OptimizerError, Point, Status, StepOutcome,
@@ -255,6 +255,8 @@ impl Optimizer for Ipm {
             refinement_steps: s.refine_steps,
             wrong_inertia: s.wrong_inertia,
             skipped_trials: s.skipped_trials,
+            refused: s.singular,
+            feral_factorizations: s.feral_factorizations,
             dimension: s.dim,
             factor_nonzeros: s.l_nnz,
             factor_threads: s.factor_threads,
@@ -296,6 +298,8 @@ impl Ipm {
             let options = faer_kkt::FaerLdltOptions {
                 skip_unperturbed_trials: self.settings.skip_unperturbed_trials,
                 threads: self.settings.factor_threads,
+                reorder_zero_diagonal: self.settings.refused != RefusedMatrix::Perturb,
+                feral_fallback: self.settings.refused == RefusedMatrix::Feral,
                 ..Default::default()
             };
             app.set_linear_backend_factory(Box::new(move |_choice| {

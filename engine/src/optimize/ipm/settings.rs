@@ -30,6 +30,23 @@ pub enum LinearSolver {
     Faer,
 }
 
+/// What the faer backend does with a KKT matrix its LBLᵀ refuses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum RefusedMatrix {
+    /// Report it to pounce as singular; pounce perturbs it (and, after three such iterations,
+    /// every later matrix of the solve).
+    #[default]
+    Perturb,
+    /// Once per pattern, rebuild the ordering to pair the primal rows whose diagonal is exactly
+    /// zero with multipliers, and factor again; what is still refused is reported singular.
+    Reorder,
+    /// As `reorder`, and what is still refused is factored by FERAL, which delays pivots
+    /// across supernodes: its verdict and factor stand for the matrix, as MUMPS's would under
+    /// IPOPT.
+    Feral,
+}
+
 /// Settings of [`Ipm`](super::Ipm). Every field has a default; unknown keys are rejected.
 #[derive(Clone, Debug, PartialEq, Deserialize, Serialize, JsonSchema)]
 #[serde(default, deny_unknown_fields)]
@@ -53,6 +70,9 @@ pub struct IpmSettings {
     /// without factoring them (pounce then starts from its last Hessian perturbation, shrunk),
     /// and the next one is factored as a probe. 0 factors every trial, as IPOPT does.
     pub skip_unperturbed_trials: usize,
+    /// `linear_solver: faer` only: what becomes of a KKT matrix that the LBLᵀ refuses (a pivot
+    /// too small to take inside its supernode, which faer cannot delay to a later one).
+    pub refused: RefusedMatrix,
     /// `linear_solver: faer` only: the threads each KKT factorization may use, at most the
     /// machine's cores. With 2, independent subtrees of the elimination tree are factored at
     /// the same time when that is estimated to pay, to the same bits as on one thread.
@@ -80,6 +100,7 @@ impl Default for IpmSettings {
             mu_strategy: "monotone".into(),
             warm_start: false,
             skip_unperturbed_trials: 0,
+            refused: RefusedMatrix::Perturb,
             factor_threads: 2,
             model_threads: 2,
             print_level: 0,

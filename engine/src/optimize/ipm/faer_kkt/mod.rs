@@ -26,6 +26,16 @@
 //! - **LDLᵀ** without pivoting, with faer's dynamic regularization (kept for diagnosis): faster
 //!   still, but its inertia is an estimate, described next.
 //!
+//! **A refused matrix.** A supernode whose diagonal block has no usable pivot (an exact zero
+//! where a variable without bounds enters the Lagrangian linearly) is reported `Singular` by
+//! default, and pounce perturbs the matrix. `optimizer.refused: reorder` rebuilds the ordering
+//! once so that those rows are paired with multipliers (`ordering`), and `feral` also hands what
+//! is still refused to FERAL (`fallback`). Measured on 2026-12-14: on the brachistochrone at
+//! 1,000 Radau elements either takes FERAL's 25 iterations in 0.31 s, against 34 and 0.50 s
+//! perturbed; on the first 2 h of the SRHALE day, perturbing is the fastest (13.4–14.4 s and
+//! 2,288 iterations, 203 of 3,263 matrices refused) against 35 s (`reorder`) and 40–42 s
+//! (`feral`), so it stays the default.
+//!
 //! Measured on the SRHALE reference horizon (3,902 rows, 22,557 nonzeros in the lower
 //! triangle): 110,312 in L, 1,470 a collocation step where one step's dense block would be
 //! 1,352, so the ordering leaves little fill to win. 130 factorizations for 83 iterations (45
@@ -81,6 +91,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::rc::Rc;
 use std::time::Instant;
 
+mod fallback;
 mod ordering;
 mod permuted;
 mod subtrees;
@@ -167,6 +178,13 @@ pub struct FaerLdltOptions {
     /// threads at once when that is estimated to save time (`subtrees`), to the same bits as on
     /// one.
     pub threads: usize,
+    /// After a factorization met a zero pivot, rebuild the ordering once to pair the primal
+    /// rows whose diagonal is exactly zero with multipliers, and factor again.
+    pub reorder_zero_diagonal: bool,
+    /// Factor a matrix that the LBLᵀ refuses (a pivot too small to take inside its supernode,
+    /// or a solve whose backward error stays too large) once more with FERAL, which delays
+    /// pivots across supernodes, and let FERAL's verdict and factor stand for it (`fallback`).
+    pub feral_fallback: bool,
     /// Print one line per factorization to stderr.
     pub verbose: bool,
 }
@@ -189,6 +207,8 @@ impl Default for FaerLdltOptions {
             faer_solve: false,
             faer_factor: false,
             threads: 2,
+            reorder_zero_diagonal: false,
+            feral_fallback: false,
             verbose: false,
         }
     }
@@ -213,6 +233,8 @@ pub struct FaerLdltStats {
     /// unperturbed trials reported wrong without factoring ([`UnperturbedTrials`])
     pub skipped_trials: usize,
     pub fatal: usize,
+    /// matrices factored by FERAL after the LBLᵀ refused them (`fallback`)
+    pub feral_factorizations: usize,
     pub max_berr_accepted: f64,
     pub supernodal: bool,
     pub dim: usize,
@@ -240,6 +262,7 @@ impl FaerLdltStats {
         self.singular += o.singular;
         self.skipped_trials += o.skipped_trials;
         self.fatal += o.fatal;
+        self.feral_factorizations += o.feral_factorizations;
         self.max_berr_accepted = self.max_berr_accepted.max(o.max_berr_accepted);
         if o.dim > 0 {
             self.supernodal = o.supernodal;
@@ -309,6 +332,14 @@ pub struct FaerLdlt {
     work_perm: Vec<f64>,
     /// a supernode's rows below its block, gathered by the solve
     work_gather: Vec<f64>,
+    /// a copy of the right-hand sides of a new matrix, for FERAL should the solve be refused
+    work_rhs: Vec<f64>,
+    /// FERAL for the matrices the LBLᵀ refuses (`fallback`), built with the pattern
+    fallback: Option<fallback::Fallback>,
+    /// The primal rows whose diagonal was exactly zero when a factorization met a zero pivot:
+    /// the ordering matches them to multipliers first ([`kkt_pair_ordering`]).
+    /// Empty until then.
+    zero_diagonal: Vec<bool>,
     local: FaerLdltStats,
     /// Where the counters go when the backend is dropped (the optimizer's timing breakdown).
     sink: Option<Rc<RefCell<FaerLdltStats>>>,
@@ -397,6 +428,9 @@ impl FaerLdlt {
             work_best: Vec::new(),
             work_perm: Vec::new(),
             work_gather: Vec::new(),
+            work_rhs: Vec::new(),
+            fallback: None,
+            zero_diagonal: Vec::new(),
             local: FaerLdltStats::default(),
             sink: None,
             trials: UnperturbedTrials::default(),
@@ -785,6 +819,12 @@ impl FaerLdlt {
             }
         }
         if singular || !all_finite(&self.l_values) {
+            if self.opts.verbose {
+                let smallest = self.piv.iter().fold(f64::INFINITY, |m, v| m.min(v.abs()));
+                eprintln!(
+                    "[faerkkt] lblt refused: singular={singular} smallest |pivot|={smallest:e}"
+                );
+            }
             self.bump(|s| s.singular += 1);
             return ESymSolverStatus::Singular;
         }
@@ -824,6 +864,7 @@ impl FaerLdlt {
         self.order_split = n_neg_for_order;
         let col_ptr = &self.col_ptr;
         let row_idx = &self.row_idx;
+        let zero_diagonal = &self.zero_diagonal;
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: threshold,
             ..Default::default()
@@ -839,7 +880,9 @@ impl FaerLdlt {
                     None => (0..n).collect(),
                 })
             }
-            OrderingKind::KktPairs => kkt_pair_ordering(n, col_ptr, row_idx, n_neg_for_order),
+            OrderingKind::KktPairs => {
+                kkt_pair_ordering(n, col_ptr, row_idx, n_neg_for_order, zero_diagonal)
+            }
         }));
         let Ok(Some(fwd)) = fwd else {
             return self.fail_structure();
@@ -993,6 +1036,80 @@ impl FaerLdlt {
         solved
     }
 
+    /// After a refused factorization: when primal rows have an exactly zero diagonal and the
+    /// ordering has not yet been built to pair them, rebuilds the analysis so that it does
+    /// ([`kkt_pair_ordering`]); whether it did. Once per pattern: a perturbed
+    /// matrix (every diagonal shifted) shows no zero diagonal, and a second refusal goes to
+    /// FERAL.
+    fn reorder_for_zero_diagonal(&mut self) -> bool {
+        if !self.opts.reorder_zero_diagonal
+            || self.opts.ordering != OrderingKind::KktPairs
+            || !self.zero_diagonal.is_empty()
+        {
+            return false;
+        }
+        let n_pos = self.dim - self.order_split.min(self.dim);
+        let zero: Vec<bool> = (0..self.dim)
+            .map(|i| {
+                i < n_pos && (self.diag_pos[i] == NONE || self.values[self.diag_pos[i]] == 0.0)
+            })
+            .collect();
+        if !zero.iter().any(|&z| z) {
+            return false;
+        }
+        self.zero_diagonal = zero;
+        if self.build_symbolic() != ESymSolverStatus::Success {
+            return false;
+        }
+        if self.opts.verbose {
+            eprintln!(
+                "[faerkkt] reordered for {} zero diagonals",
+                self.zero_diagonal.iter().filter(|&&z| z).count()
+            );
+        }
+        true
+    }
+
+    /// The current matrix, refused by the LBLᵀ, factored and solved by FERAL instead
+    /// (`fallback`); FERAL's verdict and inertia are reported, and its factor answers the
+    /// solves until the next matrix.
+    fn on_feral(
+        &mut self,
+        nrhs: usize,
+        rhs_vals: &mut [Number],
+        check_neg_evals: bool,
+        number_of_neg_evals: Index,
+    ) -> ESymSolverStatus {
+        let n = self.dim;
+        let Some(f) = self.fallback.as_mut() else {
+            return ESymSolverStatus::Singular;
+        };
+        self.have_factor = false;
+        let t0 = Instant::now();
+        let st = f.factor_and_solve(
+            &self.values,
+            nrhs as Index,
+            &mut rhs_vals[..n * nrhs],
+            check_neg_evals,
+            number_of_neg_evals,
+        );
+        let neg = f.number_of_neg_evals();
+        let el = t0.elapsed().as_secs_f64();
+        self.neg_evals = neg.max(0) as usize;
+        self.bump(|s| {
+            s.feral_factorizations += 1;
+            s.factorizations += 1;
+            s.factor_secs += el;
+            if st == ESymSolverStatus::WrongInertia {
+                s.wrong_inertia += 1;
+            }
+        });
+        if self.opts.verbose {
+            eprintln!("[faerkkt] refused; FERAL: {st:?}, neg={neg}");
+        }
+        st
+    }
+
     /// Solve one column in place with refinement; returns the backward error
     /// (or `None` when the solve itself failed).
     fn solve_column(&mut self, b: &mut [f64]) -> Option<f64> {
@@ -1127,6 +1244,11 @@ impl SparseSymLinearSolverInterface for FaerLdlt {
         self.work_best = vec![0.0; n];
         self.work_perm = vec![0.0; n];
         self.work_gather = vec![0.0; n];
+        self.fallback = self
+            .opts
+            .feral_fallback
+            .then(|| fallback::Fallback::new(n, ia, ja));
+        self.zero_diagonal.clear();
         self.structure_ok = true;
         if n == 0 {
             return ESymSolverStatus::Success;
@@ -1167,6 +1289,9 @@ impl SparseSymLinearSolverInterface for FaerLdlt {
             return ESymSolverStatus::FatalError;
         }
         if new_matrix {
+            if let Some(f) = self.fallback.as_mut() {
+                f.release();
+            }
             let first_trial = check_neg_evals && self.is_new_system();
             if first_trial
                 && self.trials.last_wrong
@@ -1183,12 +1308,33 @@ impl SparseSymLinearSolverInterface for FaerLdlt {
                 self.trials.skipped = 0;
                 self.trials.last_wrong = st == ESymSolverStatus::WrongInertia;
             }
+            let st = if st == ESymSolverStatus::Singular && self.reorder_for_zero_diagonal() {
+                self.factor(check_neg_evals, number_of_neg_evals)
+            } else {
+                st
+            };
+            if st == ESymSolverStatus::Singular && self.fallback.is_some() {
+                return self.on_feral(nrhs, rhs_vals, check_neg_evals, number_of_neg_evals);
+            }
             if st != ESymSolverStatus::Success {
                 return st;
             }
+        } else if let Some(f) = self.fallback.as_mut().filter(|f| f.active()) {
+            let t0 = Instant::now();
+            let st = f.solve(nrhs as Index, &mut rhs_vals[..n * nrhs]);
+            let el = t0.elapsed().as_secs_f64();
+            self.bump(|s| {
+                s.solves += nrhs;
+                s.solve_secs += el;
+            });
+            return st;
         } else if !self.have_factor {
             self.bump(|s| s.fatal += 1);
             return ESymSolverStatus::FatalError;
+        }
+        if self.fallback.is_some() {
+            self.work_rhs.clear();
+            self.work_rhs.extend_from_slice(&rhs_vals[..n * nrhs]);
         }
         let t0 = Instant::now();
         let mut worst = 0.0f64;
@@ -1210,6 +1356,12 @@ impl SparseSymLinearSolverInterface for FaerLdlt {
             }
             self.have_factor = false;
             self.bump(|s| s.singular += 1);
+            if self.fallback.is_some() {
+                rhs_vals[..n * nrhs].copy_from_slice(&self.work_rhs);
+                // a later solve's failure: the inertia was already accepted for this matrix
+                let check = new_matrix && check_neg_evals;
+                return self.on_feral(nrhs, rhs_vals, check, number_of_neg_evals);
+            }
             return ESymSolverStatus::Singular;
         }
         self.bump(|s| s.max_berr_accepted = s.max_berr_accepted.max(worst));

@@ -20,31 +20,51 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 /// in one supernode, where a 2×2 pivot can be taken.
 ///
 /// Returns `fwd` with `fwd[k]` = original index eliminated k-th.
+///
+/// The multiplier rows are matched to the primal variables marked in `first` before any
+/// other. A primal whose diagonal is zero (a variable without bounds that
+/// enters the Lagrangian linearly) is an exactly zero pivot wherever it is eliminated before its
+/// multipliers, and a supernode cannot delay it; matched, it is eliminated in a 2×2 pivot with
+/// its multiplier. `first` may be empty (no preference).
 pub fn kkt_pair_ordering(
     n: usize,
     col_ptr: &[usize],
     row_idx: &[usize],
     n_neg: usize,
+    first: &[bool],
 ) -> Option<Vec<usize>> {
     let n_pos = n - n_neg.min(n);
     let (adj_ptr, adj) = symmetric_adjacency(n, col_ptr, row_idx);
     let deg = |i: usize| adj_ptr[i + 1] - adj_ptr[i];
-    // greedy matching: multiplier rows with fewest primal neighbours first
+    // greedy matching: multiplier rows with fewest primal neighbours first, to the preferred
+    // primals in a first pass
     let mut mate = vec![usize::MAX; n];
     let mut rows: Vec<usize> = (n_pos..n).collect();
     rows.sort_by_key(|&r| deg(r));
-    for r in rows {
-        let mut best = usize::MAX;
-        let mut best_deg = usize::MAX;
-        for &c in &adj[adj_ptr[r]..adj_ptr[r + 1]] {
-            if c < n_pos && mate[c] == usize::MAX && deg(c) < best_deg {
-                best = c;
-                best_deg = deg(c);
+    let preferred = |c: usize| first.get(c).copied().unwrap_or(false);
+    let passes: &[bool] = if first.iter().any(|&f| f) {
+        &[true, false]
+    } else {
+        &[false]
+    };
+    for &only_preferred in passes {
+        for &r in &rows {
+            if mate[r] != usize::MAX {
+                continue;
             }
-        }
-        if best != usize::MAX {
-            mate[best] = r;
-            mate[r] = best;
+            let mut best = usize::MAX;
+            let mut best_deg = usize::MAX;
+            for &c in &adj[adj_ptr[r]..adj_ptr[r + 1]] {
+                let eligible = c < n_pos && mate[c] == usize::MAX;
+                if eligible && (!only_preferred || preferred(c)) && deg(c) < best_deg {
+                    best = c;
+                    best_deg = deg(c);
+                }
+            }
+            if best != usize::MAX {
+                mate[best] = r;
+                mate[r] = best;
+            }
         }
     }
     // compressed node ids: a pair is represented by its primal member

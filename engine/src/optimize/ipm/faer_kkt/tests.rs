@@ -155,6 +155,36 @@ fn lblt_under_plain_amd_reports_a_lone_zero_pivot_as_singular() {
     assert_eq!(solve(&a, &b, m as i32, o).0, ESymSolverStatus::Singular);
 }
 
+/// The matrix that the LBLᵀ refuses under plain AMD is factored by FERAL in its place when
+/// `feral_fallback` is on: the inertia is the dense factorization's, the solution solves the
+/// system, and the solves until the next matrix use FERAL's factor.
+#[test]
+fn a_refused_matrix_is_factored_by_feral_in_its_place() {
+    let (n, m) = (30, 10);
+    let a = random_kkt(n, m, 7, 0.0);
+    let b: Vec<f64> = (0..n + m).map(|i| 1.0 + 0.1 * i as f64).collect();
+    let o = FaerLdltOptions {
+        ordering: OrderingKind::Amd,
+        feral_fallback: true,
+        ..Default::default()
+    };
+    let (st, mut s, x) = factor_and_solve(&a, &b, m as i32, false, o);
+    assert_eq!(st, ESymSolverStatus::Success);
+    assert_eq!(s.number_of_neg_evals() as usize, dense_inertia_neg(&a));
+    assert!(rel_err(&matvec(&a, &x), &b) < 1e-10);
+    assert_eq!((s.local.singular, s.local.feral_factorizations), (1, 1));
+    let (ia, ja, _) = to_csr_upper(&a);
+    let mut again = b.clone();
+    let st = s.multi_solve(false, &ia, &ja, 1, &mut again, false, 0);
+    assert_eq!(st, ESymSolverStatus::Success);
+    assert!(rel_err(&again, &x) < 1e-12);
+    // the next matrix is the LBLᵀ's to refuse again
+    s.values_array_mut().copy_from_slice(&to_csr_upper(&a).2);
+    let mut third = b.clone();
+    s.multi_solve(true, &ia, &ja, 1, &mut third, false, 0);
+    assert_eq!((s.local.singular, s.local.feral_factorizations), (2, 2));
+}
+
 #[test]
 fn saddle_2x2() {
     let a = Mat::from_fn(2, 2, |i, j| [[2.0, 1.0], [1.0, 0.0]][i][j]);
