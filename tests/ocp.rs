@@ -5,6 +5,10 @@ mod common;
 /// The known optimum (Dymos documentation; CasADi+IPOPT gives 1.8016031 on Radau N = 10 here).
 const TF: f64 = 1.8016;
 
+/// t_f on 100 Radau elements of degree 3 by IPOPT 3.14 through CasADi 3.8.2
+/// (`../shared/peers/ocp/brach_casadi.py --N 100`, 2026-12-14).
+const TF_RADAU_100_CASADI: f64 = 1.801603122385355;
+
 fn tf(set: &[&str]) -> (f64, serde_json::Value) {
     let r = common::run("ocp/brachistochrone.yaml", set);
     assert_eq!(r.status, "converged", "{set:?}: {}", r.message);
@@ -336,7 +340,8 @@ fn a_defect_reference_keeps_the_brachistochrones_optimum() {
 #[test]
 fn the_casadi_formulation_takes_ipopts_iterations() {
     let radians = "phase.controls.theta={lower: 1.7453292519943296e-4, upper: 3.1398473349229358, units: rad, guess: [0.08726646259971647, 1.7540558982543013]}";
-    for (segments, ipopt, tf_casadi) in [(10, 11, 1.8016031143580746), (100, 15, 1.801603122385355)]
+    for (segments, ipopt, tf_casadi) in
+        [(10, 11, 1.8016031143580746), (100, 15, TF_RADAU_100_CASADI)]
     {
         let t = format!("phase.transcription={{type: radau, segments: {segments}, order: 3}}");
         let r = common::run("ocp/brachistochrone.yaml", &[&t, radians]);
@@ -358,7 +363,9 @@ fn a_duration_reference_keeps_the_brachistochrones_optimum() {
         fine,
         "phase.duration={lower: 0.5, upper: 10.0, initial: 2.0, ref: 10.0}",
     ]);
-    assert!((scaled - plain).abs() < 1e-7, "{scaled} against {plain}");
+    for f in [plain, scaled] {
+        assert!((f - TF_RADAU_100_CASADI).abs() < 1e-9, "{f}");
+    }
     // the optimizer sees another NLP (16 iterations unscaled, 21 with the reference)
     let iterations = |m: &serde_json::Value| m["optimizer_history"].as_array().map(Vec::len);
     assert_ne!(iterations(&m), iterations(&m_scaled));
@@ -389,6 +396,7 @@ fn a_refused_kkt_matrix_is_reordered_or_handed_to_feral() {
     for choice in ["reorder", "feral"] {
         let (f, m) = tf(&[fine, &format!("optimizer.refused={choice}")]);
         assert!((f - plain).abs() < 1e-9, "{choice}: {f} against {plain}");
+        assert!((f - TF_RADAU_100_CASADI).abs() < 1e-9, "{choice}: {f}");
         assert_eq!(refused(&m), 1, "{choice}: {}", m["linear_solver"]);
         assert_eq!(m["linear_solver"]["feral_factorizations"], 0, "{choice}");
     }

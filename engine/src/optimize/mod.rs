@@ -10,7 +10,7 @@ mod settings_check;
 mod sqp;
 
 pub use executor::{run, IterationTable, Observer, SilentObserver};
-pub use ipm::{HessianMode, Ipm, IpmSettings};
+pub use ipm::{HessianMode, Ipm, IpmSettings, RefusedMatrix};
 pub use sqp::{QpSolver, Sqp, SqpSettings};
 
 use serde::Serialize;

@@ -298,8 +298,7 @@ impl Ipm {
             let options = faer_kkt::FaerLdltOptions {
                 skip_unperturbed_trials: self.settings.skip_unperturbed_trials,
                 threads: self.settings.factor_threads,
-                reorder_zero_diagonal: self.settings.refused != RefusedMatrix::Perturb,
-                feral_fallback: self.settings.refused == RefusedMatrix::Feral,
+                refused: self.settings.refused,
                 ..Default::default()
             };
             app.set_linear_backend_factory(Box::new(move |_choice| {

@@ -86,6 +86,8 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 use pounce_common::types::{Index, Number};
 use pounce_linsol::{EMatrixFormat, ESymSolverStatus, SparseSymLinearSolverInterface};
+
+use super::settings::RefusedMatrix;
 use std::cell::RefCell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::rc::Rc;
@@ -178,13 +180,12 @@ pub struct FaerLdltOptions {
     /// threads at once when that is estimated to save time (`subtrees`), to the same bits as on
     /// one.
     pub threads: usize,
-    /// After a factorization met a zero pivot, rebuild the ordering once to pair the primal
-    /// rows whose diagonal is exactly zero with multipliers, and factor again.
-    pub reorder_zero_diagonal: bool,
-    /// Factor a matrix that the LBLᵀ refuses (a pivot too small to take inside its supernode,
-    /// or a solve whose backward error stays too large) once more with FERAL, which delays
-    /// pivots across supernodes, and let FERAL's verdict and factor stand for it (`fallback`).
-    pub feral_fallback: bool,
+    /// What becomes of a matrix the LBLᵀ refuses (a pivot too small to take inside its
+    /// supernode, or a solve whose backward error stays too large): reported `Singular`
+    /// (`Perturb`); first the ordering rebuilt once to pair the primal rows whose diagonal is
+    /// exactly zero with multipliers (`Reorder`); and then what is still refused factored by
+    /// FERAL, whose verdict and factor stand for it (`Feral`, module `fallback`).
+    pub refused: RefusedMatrix,
     /// Print one line per factorization to stderr.
     pub verbose: bool,
 }
@@ -207,8 +208,7 @@ impl Default for FaerLdltOptions {
             faer_solve: false,
             faer_factor: false,
             threads: 2,
-            reorder_zero_diagonal: false,
-            feral_fallback: false,
+            refused: RefusedMatrix::Perturb,
             verbose: false,
         }
     }
@@ -1038,11 +1038,11 @@ impl FaerLdlt {
 
     /// After a refused factorization: when primal rows have an exactly zero diagonal and the
     /// ordering has not yet been built to pair them, rebuilds the analysis so that it does
-    /// ([`kkt_pair_ordering`]); whether it did. Once per pattern: a perturbed
-    /// matrix (every diagonal shifted) shows no zero diagonal, and a second refusal goes to
-    /// FERAL.
+    /// ([`kkt_pair_ordering`]); whether it did. Once per pattern: a perturbed matrix (every
+    /// diagonal shifted) shows no zero diagonal, and a later refusal is left to the choice's
+    /// next step (FERAL under `Feral`, pounce's perturbation otherwise).
     fn reorder_for_zero_diagonal(&mut self) -> bool {
-        if !self.opts.reorder_zero_diagonal
+        if self.opts.refused == RefusedMatrix::Perturb
             || self.opts.ordering != OrderingKind::KktPairs
             || !self.zero_diagonal.is_empty()
         {
@@ -1096,10 +1096,12 @@ impl FaerLdlt {
         let neg = f.number_of_neg_evals();
         let el = t0.elapsed().as_secs_f64();
         self.neg_evals = neg.max(0) as usize;
+        // the solve of the right-hand sides is FERAL's factorization call too, timed with it
         self.bump(|s| {
             s.feral_factorizations += 1;
             s.factorizations += 1;
             s.factor_secs += el;
+            s.solves += nrhs;
             if st == ESymSolverStatus::WrongInertia {
                 s.wrong_inertia += 1;
             }
@@ -1244,10 +1246,8 @@ impl SparseSymLinearSolverInterface for FaerLdlt {
         self.work_best = vec![0.0; n];
         self.work_perm = vec![0.0; n];
         self.work_gather = vec![0.0; n];
-        self.fallback = self
-            .opts
-            .feral_fallback
-            .then(|| fallback::Fallback::new(n, ia, ja));
+        self.fallback =
+            (self.opts.refused == RefusedMatrix::Feral).then(|| fallback::Fallback::new(n, ia, ja));
         self.zero_diagonal.clear();
         self.structure_ok = true;
         if n == 0 {
@@ -1303,20 +1303,20 @@ impl SparseSymLinearSolverInterface for FaerLdlt {
                 self.bump(|s| s.skipped_trials += 1);
                 return ESymSolverStatus::WrongInertia;
             }
-            let st = self.factor(check_neg_evals, number_of_neg_evals);
+            let mut st = self.factor(check_neg_evals, number_of_neg_evals);
+            if st == ESymSolverStatus::Singular && self.reorder_for_zero_diagonal() {
+                st = self.factor(check_neg_evals, number_of_neg_evals);
+            }
+            let on_feral = st == ESymSolverStatus::Singular && self.fallback.is_some();
+            if on_feral {
+                st = self.on_feral(nrhs, rhs_vals, check_neg_evals, number_of_neg_evals);
+            }
+            // the trial's verdict is the one reported, whoever factored it
             if first_trial {
                 self.trials.skipped = 0;
                 self.trials.last_wrong = st == ESymSolverStatus::WrongInertia;
             }
-            let st = if st == ESymSolverStatus::Singular && self.reorder_for_zero_diagonal() {
-                self.factor(check_neg_evals, number_of_neg_evals)
-            } else {
-                st
-            };
-            if st == ESymSolverStatus::Singular && self.fallback.is_some() {
-                return self.on_feral(nrhs, rhs_vals, check_neg_evals, number_of_neg_evals);
-            }
-            if st != ESymSolverStatus::Success {
+            if on_feral || st != ESymSolverStatus::Success {
                 return st;
             }
         } else if let Some(f) = self.fallback.as_mut().filter(|f| f.active()) {

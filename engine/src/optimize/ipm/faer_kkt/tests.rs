@@ -1,6 +1,6 @@
 //! The backend against dense Bunch–Kaufman on small KKT matrices with known inertia.
 
-use super::{FactorKind, FaerLdlt, FaerLdltOptions, OrderingKind};
+use super::{FactorKind, FaerLdlt, FaerLdltOptions, OrderingKind, RefusedMatrix};
 use crate::test_random::Lcg;
 use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
 use faer::{Mat, Side};
@@ -165,7 +165,7 @@ fn a_refused_matrix_is_factored_by_feral_in_its_place() {
     let b: Vec<f64> = (0..n + m).map(|i| 1.0 + 0.1 * i as f64).collect();
     let o = FaerLdltOptions {
         ordering: OrderingKind::Amd,
-        feral_fallback: true,
+        refused: RefusedMatrix::Feral,
         ..Default::default()
     };
     let (st, mut s, x) = factor_and_solve(&a, &b, m as i32, false, o);
