@@ -8,12 +8,14 @@ unscaled beyond what the problem files scale, starting where the files start.
 
 Usage (from the repository root, in the peers' virtual environment):
   python tools/peers/compressed_radau.py brachistochrone 10 100 1000
-  python tools/peers/compressed_radau.py srhale 4 8 16 32 75 [--offset]
+  python tools/peers/compressed_radau.py srhale 4 8 16 32 75 [--offset] [--no-relax] [--log]
 
 `srhale` takes the reference horizon's guesses (`problems/bench/srhale_horizon_reference.yaml`:
 the battery's energy min(E_max, E0 + 3841.05 t), no power shed) and, unless `--offset`, the
 file's scaling of the altitude (ref 1000, no offset); N below 75 shortens the horizon to N steps
-with its mean energy over N steps.
+with its mean energy over N steps. `--no-relax` sets IPOPT's `bound_relax_factor` to 0 (pounce's
+pushed start then agrees with IPOPT's to rounding), and `--log` prints IPOPT's iteration table,
+for comparing iterates line by line with `--set optimizer.print_level=5` on the Solstice side.
 """
 import json
 import math
@@ -26,6 +28,9 @@ import casadi as ca
 PEERS = os.path.join(os.path.dirname(__file__), '..', '..', '..', 'shared', 'peers', 'ocp')
 sys.path.insert(0, os.path.abspath(PEERS))
 from brach_casadi import colloc_coeffs  # noqa: E402
+
+# IPOPT options beyond the quiet defaults, set from the command line
+EXTRA = {}
 
 
 def brachistochrone(n_el, deg=3):
@@ -66,8 +71,8 @@ def brachistochrone(n_el, deg=3):
             gcon.append(h * tf * f(xc[j - 1], uc[j - 1]) - xp)
         xk = xc[-1]
     nlp = {'x': ca.vertcat(*w), 'f': tf, 'g': ca.vertcat(*gcon)}
-    solver = ca.nlpsol('S', 'ipopt', nlp, {'ipopt.print_level': 0, 'print_time': False,
-                                           'ipopt.sb': 'yes'})
+    solver = ca.nlpsol('S', 'ipopt', nlp, dict({'ipopt.print_level': 0, 'print_time': False,
+                                                'ipopt.sb': 'yes'}, **EXTRA))
     sol = solver(x0=np.array(w0), lbx=np.array(lbw), ubx=np.array(ubw), lbg=0, ubg=0)
     return dict(elements=n_el, variables=int(solver.size1_in(0)),
                 iterations=int(solver.stats()['iter_count']), tf=float(sol['x'][0]))
@@ -118,8 +123,8 @@ def srhale(n_steps, offset=False):
     g = ca.vertcat(*[ca.vec(c) for c in coll], ca.vec(R))
     w = ca.vertcat(x_start, *[ca.vec(c) for c in xc], ca.vec(u))
     solver = ca.nlpsol('S', 'ipopt', {'x': w, 'f': -obj, 'g': g},
-                       {'ipopt.print_level': 0, 'print_time': False, 'ipopt.sb': 'yes',
-                        'ipopt.max_iter': 3000})
+                       dict({'ipopt.print_level': 0, 'print_time': False, 'ipopt.sb': 'yes',
+                             'ipopt.max_iter': 3000}, **EXTRA))
     n_coll = nx * ne * d
     lbg = np.concatenate([np.zeros(n_coll), -np.inf * np.ones(g.numel() - n_coll)])
     lo_c, hi_c = np.tile(nlp.xlo, (d, ne, 1)), np.tile(nlp.xhi, (d, ne, 1))
@@ -135,6 +140,10 @@ def srhale(n_steps, offset=False):
 if __name__ == '__main__':
     which, rest = sys.argv[1], sys.argv[2:]
     offset = '--offset' in rest
+    if '--no-relax' in rest:
+        EXTRA['ipopt.bound_relax_factor'] = 0.0
+    if '--log' in rest:
+        EXTRA['ipopt.print_level'] = 5
     sizes = [int(a) for a in rest if not a.startswith('--')]
     for size in sizes:
         out = brachistochrone(size) if which == 'brachistochrone' else srhale(size, offset)
