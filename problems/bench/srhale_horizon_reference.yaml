@@ -51,7 +51,7 @@ phase:
       options:
         exprs:
           - "Edot = 60*0.25*1000*max(mu, 0) - P_shed - thrust*V/0.8 - 250"
-          - "radius2 = x^2 + y^2"
+          - "radius2 = (x^2 + y^2)/1.0e6 - 9.0"
           - "mean_energy = (E + 425.8*9.81*(h - 18288))/1.0e6/1125"
   # the constants, bounds, start and guesses to full precision, as srhale_model.py and
   # srhale_orbit.py give them: the orbit flies at the angle of attack's upper bound (CL = 1.1),
@@ -70,7 +70,10 @@ phase:
     phi: { hold: true, lower: -0.08726646259971647, upper: 0.08726646259971647, guess: [0.0369980790654356] }
     P_shed: { hold: true, lower: 0.0, guess: [0.0], ref: 1000.0 }
   path_constraints:
-    radius2: { upper: 9.0e6, ref: 1.0e6 }
+    # km² past the 3 km circle, as CasADi's script writes it: an interior point pushes a slack off
+    # its bound by 1 % of the bound's size, so `x² + y² ≤ 9e6` (ref 1e6) is another NLP to it
+    # (83 iterations against 72; README, "The same NLP, the same iterations")
+    radius2: { upper: 0.0 }
   objective: { integral: mean_energy, maximize: true }
 driver: { type: monolithic, initialize: analysis }
 optimizer: { type: ipm, tolerance: 1.0e-8, max_iterations: 1000 }
