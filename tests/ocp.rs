@@ -310,6 +310,69 @@ fn an_offset_in_the_scaling_keeps_the_brachistochrones_optimum() {
     assert!(e.contains("phase.states.v.ref0"), "{e}");
 }
 
+/// A constraint's `ref0` (OpenMDAO's offset: scaled = (value − ref0)/(ref − ref0), and the
+/// bounds alike) is applied by `ipm` as if it were written into the constraint: the reference
+/// horizon bounded by `x² + y² ≤ 9e6` with `ref0: 9e6, ref: 1e7` takes the same iterations, to
+/// the same bits, as with `x² + y² − 9e6 ≤ 0` and `ref: 1e6`, and reports the constraint in its
+/// own units. A `ref0` beside a `scaler` is refused where it is written.
+#[test]
+fn a_constraint_offset_is_the_offset_written_into_the_constraint() {
+    let text = std::fs::read_to_string(common::problem_path("bench/srhale_horizon_reference.yaml"))
+        .expect("the reference horizon");
+    let (expr, bound) = (
+        "\"radius2 = (x^2 + y^2)/1.0e6 - 9.0\"",
+        "radius2: { upper: 0.0 }",
+    );
+    assert!(text.contains(expr) && text.contains(bound));
+    let set = [
+        "phase.transcription.segments=8".to_string(),
+        "phase.duration=120".to_string(),
+    ];
+    let solve = |e: &str, b: &str| {
+        let t = text.replace(expr, e).replace(bound, b);
+        let registry = solstice_components::registry();
+        let mut p = solstice_engine::driver::Problem::from_text("test.yaml", &t, &set, &registry)
+            .expect("the variant loads");
+        p.run(&solstice_engine::driver::RunOptions::default())
+    };
+    let by_ref0 = solve(
+        "\"radius2 = x^2 + y^2\"",
+        "radius2: { upper: 9.0e6, ref0: 9.0e6, ref: 1.0e7 }",
+    );
+    let written = solve(
+        "\"radius2 = x^2 + y^2 - 9.0e6\"",
+        "radius2: { upper: 0.0, ref: 1.0e6 }",
+    );
+    for r in [&by_ref0, &written] {
+        assert_eq!(r.status, "converged", "{}", r.message);
+    }
+    assert_eq!(by_ref0.iterations, written.iterations);
+    let (a, b) = (
+        by_ref0.objective.as_ref().unwrap().value,
+        written.objective.as_ref().unwrap().value,
+    );
+    assert_eq!(a.to_bits(), b.to_bits(), "{a} against {b}");
+    // the report keeps the constraint in m²: on the circle, 9e6 (the written form's 0)
+    let (r0, w) = (
+        &by_ref0.constraints["radius2"].value,
+        &written.constraints["radius2"].value,
+    );
+    let most = r0.iter().cloned().fold(f64::MIN, f64::max);
+    assert!((most - 9.0e6).abs() < 1e-3, "largest x² + y² {most}");
+    for (v, u) in r0.iter().zip(w) {
+        assert!((v - 9.0e6 - u).abs() < 1e-6, "{v} against {u} + 9e6");
+    }
+    let e = common::load(
+        "bench/srhale_horizon_reference.yaml",
+        &["phase.path_constraints.radius2={upper: 0.0, scaler: 2.0, ref0: 1.0}"],
+    )
+    .map(|_| ())
+    .expect_err("scaler beside ref0 is refused")
+    .to_string();
+    assert!(e.contains("not both"), "{e}");
+    assert!(e.contains("radius2"), "{e}");
+}
+
 /// `defect_ref` scales a state's defects alone (Dymos's option): the optimum is the same, and a
 /// scale that is not positive is refused where it is written.
 #[test]

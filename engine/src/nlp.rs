@@ -25,6 +25,10 @@ pub struct NlpScaling {
     pub f_scaler: f64,
     /// Per constraint: multiplier.
     pub g_scaler: Vec<f64>,
+    /// Per constraint: added before the multiplier, to the value and its bounds alike. An
+    /// active-set method sees the same subproblems with or without it; to an interior point it
+    /// moves the bound a slack is pushed off, by a fraction of the bound's size (`ipm` applies it).
+    pub g_adder: Vec<f64>,
 }
 
 impl NlpScaling {
@@ -35,6 +39,7 @@ impl NlpScaling {
             x_adder: vec![0.0; n],
             f_scaler: 1.0,
             g_scaler: vec![1.0; m],
+            g_adder: vec![0.0; m],
         }
     }
 }

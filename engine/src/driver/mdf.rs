@@ -233,6 +233,12 @@ impl Nlp for MdfProblem<'_> {
                 .iter()
                 .flat_map(|c| c.scaler.clone())
                 .collect(),
+            g_adder: self
+                .targets
+                .constraints
+                .iter()
+                .flat_map(|c| c.adder.clone())
+                .collect(),
         }
     }
 

@@ -51,6 +51,8 @@ pub struct ConstraintTarget {
     pub upper: Vec<f64>,
     /// Scaling multiplier per element.
     pub scaler: Vec<f64>,
+    /// Scaling offset per element, added before the multiplier (`−ref0`).
+    pub adder: Vec<f64>,
 }
 
 /// Everything a driver optimizes over.
@@ -230,7 +232,7 @@ impl Targets {
                     ),
                 ));
             }
-            let (scaler, _) = scaling(n, &c.scaler, &None, &c.reference, &None)
+            let (scaler, adder) = scaling(n, &c.scaler, &c.adder, &c.reference, &c.ref0)
                 .map_err(|m| bad(map.locate(&here), format!("`{name}`: {m}")))?;
             t.constraints.push(ConstraintTarget {
                 name: name.clone(),
@@ -238,6 +240,7 @@ impl Targets {
                 lower,
                 upper,
                 scaler,
+                adder,
             });
         }
         Ok(t)

@@ -238,12 +238,20 @@ pub struct ConstraintSpec {
     /// Units the bounds are written in; default the variable's own.
     #[serde(default)]
     pub units: Option<String>,
-    /// Scaling multiplier.
+    /// Scaling multiplier, as OpenMDAO's `scaler` (scaled = (value + adder) · scaler).
     #[serde(default)]
     pub scaler: Option<Values>,
-    /// Reference value that scales to 1.
+    /// Scaling offset, as OpenMDAO's `adder`, applied to the value and its bounds alike.
+    #[serde(default)]
+    pub adder: Option<Values>,
+    /// Reference value that scales to 1 (OpenMDAO's `ref`), with `ref0` scaling to 0.
     #[serde(default, rename = "ref")]
     pub reference: Option<Values>,
+    /// Reference value that scales to 0. An interior point pushes each inequality's slack off
+    /// its bound by a fraction of the scaled bound's size, so `ref0` at the bound (the scaled
+    /// bound 0) starts the slack where a constraint written `g − bound ≤ 0` would.
+    #[serde(default)]
+    pub ref0: Option<Values>,
 }
 
 /// The JSON Schema of the problem format.

@@ -340,6 +340,7 @@ impl AtcPlan {
                             lower: vec![f64::NEG_INFINITY; size],
                             upper: vec![f64::INFINITY; size],
                             scaler: vec![1.0; size],
+                            adder: vec![0.0; size],
                         });
                         n_rows += size;
                         Place::Rows(n_rows - size)

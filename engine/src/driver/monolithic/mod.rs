@@ -565,8 +565,9 @@ impl Nlp for MonolithicProblem<'_> {
         s.f_scaler = self.targets.objective.as_ref().map_or(1.0, |o| o.scaler);
         let mut r = self.kept.len();
         for c in &self.targets.constraints {
-            for &v in &c.scaler {
+            for (&v, &a) in c.scaler.iter().zip(&c.adder) {
                 s.g_scaler[r] = v;
+                s.g_adder[r] = a;
                 r += 1;
             }
         }

@@ -11,6 +11,12 @@
 //! callback shifts them back. The optimizer then sees `(x + adder)·scaler`, as OpenMDAO's
 //! drivers do, which matters to an interior point: its bound push and relaxation are relative
 //! to the scaled bounds' magnitude.
+//!
+//! A constraint's `g_adder` (`−ref0`) is applied here the same way: pounce's constraint values
+//! and bounds are `g + adder`, and the values it reports are shifted back. The Jacobian and the
+//! Hessian do not change. What changes is where an inequality's slack starts: IPOPT pushes it
+//! off its bound by 1 % of the bound's size (at least 0.01), so `g ≤ 9` and `g − 9 ≤ 0` start
+//! it 0.09 and 0.01 away.
 
 use crate::error::EvalError;
 use crate::nlp::{Duals, Nlp};
@@ -46,6 +52,8 @@ pub(super) struct Bridge {
     use_scaling: bool,
     /// the variables' offset (`x_adder`), when any is nonzero
     shift: Option<Vec<f64>>,
+    /// the constraints' offset (`g_adder`), when any is nonzero
+    g_shift: Option<Vec<f64>>,
     /// the unshifted variables of the current callback
     unshifted: Vec<f64>,
     pub function_evaluations: usize,
@@ -87,6 +95,8 @@ impl Bridge {
             .iter()
             .any(|&a| a != 0.0)
             .then(|| scaling.x_adder.clone());
+        let g_shift = (scaling.g_adder.len() == m && scaling.g_adder.iter().any(|&a| a != 0.0))
+            .then(|| scaling.g_adder.clone());
         let use_scaling = scaling.f_scaler != 1.0
             || scaling.x_scaler.iter().any(|&s| s != 1.0)
             || scaling.g_scaler.iter().any(|&s| s != 1.0);
@@ -112,6 +122,7 @@ impl Bridge {
             duals,
             use_scaling,
             shift,
+            g_shift,
             unshifted: Vec::new(),
             function_evaluations: 0,
             gradient_evaluations: 0,
@@ -215,9 +226,15 @@ impl TNLP for Bridge {
     fn get_bounds_info(&mut self, b: BoundsInfo<'_>) -> bool {
         let Some(nlp) = self.nlp() else { return false };
         let (mut xl, mut xu) = nlp.variable_bounds();
-        let (gl, gu) = nlp.constraint_bounds();
+        let (mut gl, mut gu) = nlp.constraint_bounds();
         self.shift_in_place(&mut xl);
         self.shift_in_place(&mut xu);
+        if let Some(a) = &self.g_shift {
+            // an infinite bound stays infinite
+            for (bound, a) in gl.iter_mut().chain(gu.iter_mut()).zip(a.iter().cycle()) {
+                *bound += a;
+            }
+        }
         for (dst, src) in [(b.x_l, xl), (b.x_u, xu), (b.g_l, gl), (b.g_u, gu)] {
             if dst.len() != src.len() {
                 return false;
@@ -272,7 +289,11 @@ impl TNLP for Bridge {
     }
 
     fn eval_g(&mut self, x: &[f64], _new_x: bool, g: &mut [f64]) -> bool {
-        self.at(x, |nlp, x| nlp.constraints(x, g)).is_some()
+        let ok = self.at(x, |nlp, x| nlp.constraints(x, g)).is_some();
+        if let Some(a) = &self.g_shift {
+            g.iter_mut().zip(a).for_each(|(v, a)| *v += a);
+        }
+        ok
     }
 
     fn eval_jac_g(&mut self, x: Option<&[f64]>, _new_x: bool, mode: SparsityRequest<'_>) -> bool {
@@ -347,7 +368,10 @@ impl TNLP for Bridge {
         self.final_iterate = Some(FinalIterate {
             x,
             objective: sol.obj_value,
-            g: sol.g.to_vec(),
+            g: match &self.g_shift {
+                None => sol.g.to_vec(),
+                Some(a) => sol.g.iter().zip(a).map(|(v, a)| v - a).collect(),
+            },
             lambda: sol.lambda.to_vec(),
             z_lower: sol.z_l.to_vec(),
             z_upper: sol.z_u.to_vec(),

@@ -106,6 +106,7 @@ impl Nlp for NegativelyScaled {
             x_adder: vec![1.0, -3.0, 0.25],
             f_scaler: 3.0,
             g_scaler: vec![-0.5],
+            g_adder: vec![0.0],
         }
     }
     fn objective(&mut self, x: &[f64]) -> Result<f64, EvalError> {
