@@ -13,8 +13,10 @@ Usage (from the repository root, in the peers' virtual environment):
 `srhale` takes the reference horizon's guesses (`problems/bench/srhale_horizon_reference.yaml`:
 the battery's energy min(E_max, E0 + 3841.05 t), no power shed) and, unless `--offset`, the
 file's scaling of the altitude (ref 1000, no offset); N below 75 shortens the horizon to N steps
-with its mean energy over N steps. `--no-relax` sets IPOPT's `bound_relax_factor` to 0 (pounce's
-pushed start then agrees with IPOPT's to rounding), and `--log` prints IPOPT's iteration table,
+with its mean energy over N steps. `--no-relax` sets IPOPT's `bound_relax_factor` to 0 (for a
+comparison with `ipm` under `optimizer.options: { bound_relax_factor: 0 }`; IPOPT's relaxation
+is capped by its `constr_viol_tol`, 1e-4, and `ipm`'s by its `constraint_tolerance`, 1e-8 by
+default), and `--log` prints IPOPT's iteration table,
 for comparing iterates line by line with `--set optimizer.print_level=5` on the Solstice side.
 """
 import json
