@@ -314,7 +314,7 @@ fn an_offset_in_the_scaling_keeps_the_brachistochrones_optimum() {
 /// bounds alike) is applied by `ipm` as if it were written into the constraint: the reference
 /// horizon bounded by `x² + y² ≤ 9e6` with `ref0: 9e6, ref: 1e7` takes the same iterations, to
 /// the same bits, as with `x² + y² − 9e6 ≤ 0` and `ref: 1e6`, and reports the constraint in its
-/// own units. A `ref0` beside a `scaler` is refused where it is written.
+/// own units. A `ref0` beside a `scaler`, or equal to `ref`, is refused where it is written.
 #[test]
 fn a_constraint_offset_is_the_offset_written_into_the_constraint() {
     let text = std::fs::read_to_string(common::problem_path("bench/srhale_horizon_reference.yaml"))
@@ -370,7 +370,16 @@ fn a_constraint_offset_is_the_offset_written_into_the_constraint() {
     .expect_err("scaler beside ref0 is refused")
     .to_string();
     assert!(e.contains("not both"), "{e}");
-    assert!(e.contains("radius2"), "{e}");
+    assert!(e.contains("at `phase.path_constraints.radius2`"), "{e}");
+    let e = common::load(
+        "bench/srhale_horizon_reference.yaml",
+        &["phase.path_constraints.radius2={upper: 0.0, ref0: 1.0, ref: 1.0}"],
+    )
+    .map(|_| ())
+    .expect_err("ref0 = ref is refused")
+    .to_string();
+    assert!(e.contains("`ref` and `ref0` must differ"), "{e}");
+    assert!(e.contains("phase.path_constraints.radius2.ref0"), "{e}");
 }
 
 /// `defect_ref` scales a state's defects alone (Dymos's option): the optimum is the same, and a
