@@ -389,13 +389,11 @@ fn an_option_takes_its_registered_kind_of_number() {
 /// A sub-problem's own optimizer is checked at load too, where it is written.
 #[test]
 fn a_subproblems_optimizer_is_checked_where_it_is_written() {
-    let e = common::load(
+    let e = common::load_error(
         "sellar/mdf.yaml",
         &["subproblems[1]={name: shared, design_variables: [z], optimizer: {type: ipm, options: {tol: -1.0}}}"],
-    )
-    .map(|_| ())
-    .expect_err("a negative tol is refused")
-    .to_string();
+        "a negative tol is refused",
+    );
     assert!(e.contains("subproblems[1].optimizer.options.tol"), "{e}");
     assert!(e.contains("`tol` must be > 0"), "{e}");
 }

@@ -299,13 +299,11 @@ fn an_offset_in_the_scaling_keeps_the_brachistochrones_optimum() {
         "phase.controls.theta={lower: 0.01, upper: 179.9, units: deg, guess: [5.0, 100.5], ref0: 90.0, ref: 180.0}",
     ]);
     assert!((offset - plain).abs() < 1e-7, "{offset} against {plain}");
-    let e = common::load(
+    let e = common::load_error(
         "ocp/brachistochrone.yaml",
         &["phase.states.v={rate: vdot, initial: 0.0, guess: [0.0, 9.9], ref0: 2.0, ref: 2.0}"],
-    )
-    .map(|_| ())
-    .expect_err("ref0 = ref is refused")
-    .to_string();
+        "ref0 = ref is refused",
+    );
     assert!(e.contains("`ref` and `ref0` must differ"), "{e}");
     assert!(e.contains("phase.states.v.ref0"), "{e}");
 }
@@ -362,22 +360,18 @@ fn a_constraint_offset_is_the_offset_written_into_the_constraint() {
     for (v, u) in r0.iter().zip(w) {
         assert!((v - 9.0e6 - u).abs() < 1e-6, "{v} against {u} + 9e6");
     }
-    let e = common::load(
+    let e = common::load_error(
         "bench/srhale_horizon_reference.yaml",
         &["phase.path_constraints.radius2={upper: 0.0, scaler: 2.0, ref0: 1.0}"],
-    )
-    .map(|_| ())
-    .expect_err("scaler beside ref0 is refused")
-    .to_string();
+        "scaler beside ref0 is refused",
+    );
     assert!(e.contains("not both"), "{e}");
     assert!(e.contains("at `phase.path_constraints.radius2`"), "{e}");
-    let e = common::load(
+    let e = common::load_error(
         "bench/srhale_horizon_reference.yaml",
         &["phase.path_constraints.radius2={upper: 0.0, ref0: 1.0, ref: 1.0}"],
-    )
-    .map(|_| ())
-    .expect_err("ref0 = ref is refused")
-    .to_string();
+        "ref0 = ref is refused",
+    );
     assert!(e.contains("`ref` and `ref0` must differ"), "{e}");
     assert!(e.contains("phase.path_constraints.radius2.ref0"), "{e}");
 }
@@ -391,13 +385,11 @@ fn a_defect_reference_keeps_the_brachistochrones_optimum() {
         "phase.states.x={rate: xdot, initial: 0.0, final: 10.0, guess: [0.0, 10.0], ref: 10.0, defect_ref: 0.1}",
     ]);
     assert!((scaled - plain).abs() < 1e-7, "{scaled} against {plain}");
-    let e = common::load(
+    let e = common::load_error(
         "ocp/brachistochrone.yaml",
         &["phase.states.v={rate: vdot, initial: 0.0, guess: [0.0, 9.9], defect_ref: -1.0}"],
-    )
-    .map(|_| ())
-    .expect_err("a negative defect_ref is refused")
-    .to_string();
+        "a negative defect_ref is refused",
+    );
     assert!(e.contains("phase.states.v.defect_ref"), "{e}");
     assert!(e.contains("must be positive"), "{e}");
 }
@@ -441,13 +433,11 @@ fn a_duration_reference_keeps_the_brachistochrones_optimum() {
     // the optimizer sees another NLP (16 iterations unscaled, 21 with the reference)
     let iterations = |m: &serde_json::Value| m["optimizer_history"].as_array().map(Vec::len);
     assert_ne!(iterations(&m), iterations(&m_scaled));
-    let e = common::load(
+    let e = common::load_error(
         "ocp/brachistochrone.yaml",
         &["phase.duration={lower: 0.5, upper: 10.0, initial: 2.0, ref: 0.0}"],
-    )
-    .map(|_| ())
-    .expect_err("a zero duration ref is refused")
-    .to_string();
+        "a zero duration ref is refused",
+    );
     assert!(e.contains("phase.duration.ref"), "{e}");
     assert!(e.contains("must be positive"), "{e}");
 }
@@ -472,9 +462,10 @@ fn a_refused_kkt_matrix_is_reordered_or_handed_to_feral() {
         assert_eq!(refused(&m), 1, "{choice}: {}", m["linear_solver"]);
         assert_eq!(m["linear_solver"]["feral_factorizations"], 0, "{choice}");
     }
-    let e = common::load("ocp/brachistochrone.yaml", &["optimizer.refused=delay"])
-        .map(|_| ())
-        .expect_err("an unknown choice is refused")
-        .to_string();
+    let e = common::load_error(
+        "ocp/brachistochrone.yaml",
+        &["optimizer.refused=delay"],
+        "an unknown choice is refused",
+    );
     assert!(e.contains("`delay`") && e.contains("perturb"), "{e}");
 }

@@ -15,6 +15,14 @@ pub fn load(rel: &str, set: &[&str]) -> Result<Problem, SetupError> {
     Problem::load(&problem_path(rel), &set, &solstice_components::registry())
 }
 
+/// The message of a load that must fail (`why` says why it must).
+pub fn load_error(rel: &str, set: &[&str], why: &str) -> String {
+    match load(rel, set) {
+        Ok(_) => panic!("{rel} {set:?} loaded, but {why}"),
+        Err(e) => e.to_string(),
+    }
+}
+
 /// Loads YAML text.
 pub fn from_text(text: &str) -> Result<Problem, SetupError> {
     Problem::from_text("test.yaml", text, &[], &solstice_components::registry())

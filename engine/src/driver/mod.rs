@@ -23,7 +23,7 @@ pub mod scenario;
 mod simulate;
 pub mod simulated_guess;
 mod solve;
-mod targets;
+pub(crate) mod targets;
 mod time_breakdown;
 
 pub use atc::AtcPlan;

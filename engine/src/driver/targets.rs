@@ -249,7 +249,7 @@ impl Targets {
 
 /// `(scaler, adder)` from either form: explicit, or `ref`/`ref0` (scaler = 1/(ref − ref0),
 /// adder = −ref0), as OpenMDAO defines them.
-fn scaling(
+pub(crate) fn scaling(
     n: usize,
     scaler: &Option<Values>,
     adder: &Option<Values>,

@@ -409,13 +409,13 @@ pub fn expand(spec: &mut ProblemSpec, map: &SourceMap) -> Result<Option<PhaseLay
             );
         }
     }
-    for (kind, list) in [
-        ("path_constraints", &phase.path_constraints),
-        ("initial_constraints", &phase.initial_constraints),
-        ("final_constraints", &phase.final_constraints),
+    for (kind, list, size) in [
+        ("path_constraints", &phase.path_constraints, n),
+        ("initial_constraints", &phase.initial_constraints, 1),
+        ("final_constraints", &phase.final_constraints, 1),
     ] {
         for (name, c) in list {
-            check_constraint_scaling(map, &format!("phase.{kind}.{name}"), name, c)?;
+            check_constraint_scaling(map, &format!("phase.{kind}.{name}"), name, size, c)?;
         }
     }
     for (name, c) in &phase.path_constraints {
@@ -525,48 +525,25 @@ fn span(reference: Option<f64>, ref0: Option<f64>) -> Option<f64> {
     }
 }
 
-/// A phase constraint's scaling is refused where it is written when it mixes the two forms
-/// (`scaler`/`adder` with `ref`/`ref0`) or gives a `ref0` that leaves nothing to scale by; the
-/// expanded constraint's own checks could only point at the phase as a whole.
+/// A phase constraint's scaling, checked by the same rule as every constraint's
+/// ([`scaling`](crate::driver::targets::scaling)) over its `n` elements, but refused where it is
+/// written: the expanded constraint's own check could only point at the phase as a whole.
 fn check_constraint_scaling(
     map: &SourceMap,
     path: &str,
     name: &str,
+    n: usize,
     c: &crate::spec::ConstraintSpec,
 ) -> Result<(), SetupError> {
-    if (c.scaler.is_some() || c.adder.is_some()) && (c.reference.is_some() || c.ref0.is_some()) {
-        return Err(bad(
-            map,
-            path,
-            format!("constraint `{name}`: give `scaler`/`adder` or `ref`/`ref0`, not both"),
-        ));
-    }
-    let list = |v: &Option<Values>| match v {
-        None => None,
-        Some(Values::One(x)) => Some(vec![*x]),
-        Some(Values::Many(x)) => Some(x.clone()),
-    };
-    if let Some(z) = list(&c.ref0) {
-        let r = list(&c.reference).unwrap_or_else(|| vec![1.0]);
-        if r.is_empty() || z.is_empty() {
-            // no pair to compare; the constraint's own expansion reports the count
-            return Ok(());
-        }
-        let pairs = r.len().max(z.len());
-        for k in 0..pairs {
-            let (rk, zk) = (r[k.min(r.len() - 1)], z[k.min(z.len() - 1)]);
-            if !(rk != zk && rk.is_finite() && zk.is_finite()) {
-                return Err(bad(
-                    map,
-                    &format!("{path}.ref0"),
-                    format!(
-                        "constraint `{name}`: `ref` and `ref0` must differ and be finite, found ref = {rk}, ref0 = {zk}"
-                    ),
-                ));
-            }
-        }
-    }
-    Ok(())
+    crate::driver::targets::scaling(n, &c.scaler, &c.adder, &c.reference, &c.ref0)
+        .map(|_| ())
+        .map_err(|m| {
+            let at = match (&c.ref0, &c.scaler, &c.adder) {
+                (Some(_), None, None) => format!("{path}.ref0"),
+                _ => path.to_string(),
+            };
+            bad(map, &at, format!("constraint `{name}`: {m}"))
+        })
 }
 
 /// A `ref0` that leaves nothing to scale by (equal to `ref`, or not finite) is refused where

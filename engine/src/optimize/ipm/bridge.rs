@@ -231,8 +231,9 @@ impl TNLP for Bridge {
         self.shift_in_place(&mut xu);
         if let Some(a) = &self.g_shift {
             // an infinite bound stays infinite
-            for (bound, a) in gl.iter_mut().chain(gu.iter_mut()).zip(a.iter().cycle()) {
-                *bound += a;
+            for ((l, u), a) in gl.iter_mut().zip(gu.iter_mut()).zip(a) {
+                *l += a;
+                *u += a;
             }
         }
         for (dst, src) in [(b.x_l, xl), (b.x_u, xu), (b.g_l, gl), (b.g_u, gu)] {
