@@ -4,12 +4,22 @@
 //! Why written here: a factorization takes under a millisecond, so the second thread must start
 //! within tens of microseconds. A thread spawned for each one (`std::thread::scope`) started
 //! 100–230 µs late on this machine, and rayon's `join` from outside its pool ran both halves one
-//! after the other on one worker (the second was not stolen in time). This thread lives as long
-//! as the factorization's schedule and is handed each job by reference. Between jobs it sleeps
-//! on a condition variable (woken in about 50 µs here; waiting awake 0.3 or 3 ms for the next
-//! job gave the same 2 h chain times, as the next factorization is milliseconds away), and the
-//! caller waits awake for the helper's half, which ends within microseconds of its own when
-//! the split is even.
+//! after the other on one worker (the second was not stolen in time). One helper thread serves
+//! every [`Helper`] made on a calling thread (the factorization's and the model's), lives as
+//! long as any of them, and is handed each job by reference.
+//!
+//! **Waiting.** After a job the helper waits awake for the next one for up to 2 ms, yielding
+//! its core to anything else ready to run, and then sleeps on a condition variable. The caller
+//! waits awake for the helper's half the same way. Woken from sleep, the helper started about
+//! 50 µs late, which on the SRHALE reference horizon (257 jobs in 0.26 s, each a factorization
+//! or a model's derivatives) was most of the caller's waiting. Measured on 2026-12-15, the same
+//! iterations and bits either way:
+//! - the reference horizon: 0.243 s median against 0.263 s (five interleaved pairs);
+//! - the cold full-model horizon: 0.53–0.55 s against 0.59–0.65 s;
+//! - the 2 h chain: 12.5–12.9 s against 13.5–13.7 s, for 4.5 s more CPU time.
+//!
+//! With a helper thread each for the factorization and the model, both waiting awake, three
+//! threads were busy on two cores and the factorizations took twice as long.
 //! [`Helper::join`] returns only once the job has finished, which is what makes lending it
 //! borrowed data sound.
 
@@ -22,6 +32,9 @@ use std::time::{Duration, Instant};
 
 /// How long the caller waits awake for the helper's half before it sleeps.
 const CALLER_SPIN: Duration = Duration::from_millis(5);
+
+/// How long the helper waits awake for the next job before it sleeps.
+const HELPER_SPIN: Duration = Duration::from_millis(2);
 
 /// A job lent to the helper: a pointer to the caller's closure and the function that calls it.
 struct Job {
@@ -55,6 +68,8 @@ struct Shared {
     done: Condvar,
     /// the job is done (read without the lock while the caller waits awake)
     has_done: AtomicBool,
+    /// a job is posted (read without the lock while the helper waits awake)
+    has_posted: AtomicBool,
 }
 
 impl Shared {
@@ -78,13 +93,31 @@ fn spin_until(flag: &AtomicBool, limit: Duration) -> bool {
         if start.elapsed() >= limit {
             return flag.load(Ordering::Acquire);
         }
+        // on a busy machine, the core goes to whatever else is ready to run
+        std::thread::yield_now();
     }
 }
 
-/// A thread that runs one job at a time beside its owner.
-pub(crate) struct Helper {
+/// The thread itself: stopped and joined when the last [`Helper`] on it is dropped.
+struct Thread {
     shared: Arc<Shared>,
     thread: Option<JoinHandle<()>>,
+    /// held for the length of a [`Helper::join`], so that two callers never post at once
+    busy: Mutex<()>,
+}
+
+/// A thread that runs one job at a time beside its owner. Every `Helper` made on one thread
+/// shares one helper thread, so the factorization's and the model's jobs go to the same one and
+/// at most two threads are ever busy for a caller, whichever of them waits awake.
+#[derive(Clone)]
+pub(crate) struct Helper {
+    thread: Arc<Thread>,
+}
+
+thread_local! {
+    /// this thread's helper, while some [`Helper`] holds it
+    static CURRENT: std::cell::RefCell<std::sync::Weak<Thread>> =
+        const { std::cell::RefCell::new(std::sync::Weak::new()) };
 }
 
 impl std::fmt::Debug for Helper {
@@ -94,8 +127,12 @@ impl std::fmt::Debug for Helper {
 }
 
 impl Helper {
-    /// Starts the thread, named `name`; `None` if the system cannot.
-    pub fn new(name: &str) -> Option<Self> {
+    /// This thread's helper thread, started (and named `solstice-helper`) if no other `Helper`
+    /// holds one; `None` if the system cannot start it.
+    pub fn new() -> Option<Self> {
+        if let Some(thread) = CURRENT.with(|c| c.borrow().upgrade()) {
+            return Some(Self { thread });
+        }
         let shared = Arc::new(Shared {
             state: Mutex::new(State {
                 slot: Slot::Idle,
@@ -105,16 +142,20 @@ impl Helper {
             posted: Condvar::new(),
             done: Condvar::new(),
             has_done: AtomicBool::new(false),
+            has_posted: AtomicBool::new(false),
         });
         let theirs = Arc::clone(&shared);
-        let thread = std::thread::Builder::new()
-            .name(name.into())
+        let handle = std::thread::Builder::new()
+            .name("solstice-helper".into())
             .spawn(move || serve(&theirs))
             .ok()?;
-        Some(Self {
+        let thread = Arc::new(Thread {
             shared,
-            thread: Some(thread),
-        })
+            thread: Some(handle),
+            busy: Mutex::new(()),
+        });
+        CURRENT.with(|c| *c.borrow_mut() = Arc::downgrade(&thread));
+        Some(Self { thread })
     }
 
     /// Runs `a` on the helper thread and `b` on this one, and returns `b`'s result once both
@@ -131,21 +172,28 @@ impl Helper {
                 f();
             }
         }
+        // a `Helper` moved to another thread, or a job that joins: the halves one after the other
+        let Ok(_busy) = self.thread.busy.try_lock() else {
+            a();
+            return b();
+        };
+        let shared = &self.thread.shared;
         let mut a = Some(a);
         let asleep = {
-            let mut st = self.shared.lock();
+            let mut st = shared.lock();
             st.slot = Slot::Posted(Job {
                 data: &mut a as *mut Option<A> as *mut (),
                 call: call::<A>,
             });
-            self.shared.has_done.store(false, Ordering::Release);
+            shared.has_done.store(false, Ordering::Release);
+            shared.has_posted.store(true, Ordering::Release);
             st.helper_asleep
         };
         if asleep {
-            self.shared.posted.notify_one();
+            shared.posted.notify_one();
         }
         // waits for the helper even when `b` panics, so `a` is never freed under it
-        let wait = Wait(&self.shared);
+        let wait = Wait(shared);
         let r = catch_unwind(AssertUnwindSafe(b));
         let theirs = wait.finish();
         match (r, theirs) {
@@ -186,7 +234,7 @@ fn wait_done(shared: &Shared) -> Option<Box<dyn Any + Send>> {
     }
 }
 
-impl Drop for Helper {
+impl Drop for Thread {
     fn drop(&mut self) {
         self.shared.lock().slot = Slot::Quit;
         self.shared.posted.notify_one();
@@ -199,10 +247,14 @@ impl Drop for Helper {
 /// The helper thread: each posted job, until told to quit.
 fn serve(shared: &Shared) {
     loop {
+        spin_until(&shared.has_posted, HELPER_SPIN);
         let mut st = shared.lock();
         let job = loop {
             match std::mem::replace(&mut st.slot, Slot::Idle) {
-                Slot::Posted(job) => break job,
+                Slot::Posted(job) => {
+                    shared.has_posted.store(false, Ordering::Release);
+                    break job;
+                }
                 Slot::Quit => return,
                 other => st.slot = other,
             }
@@ -234,7 +286,7 @@ mod tests {
 
     #[test]
     fn both_halves_run_and_borrow() {
-        let helper = Helper::new("solstice-test").expect("a thread");
+        let helper = Helper::new().expect("a thread");
         let mut left = vec![0u64; 1000];
         let mut right = vec![0u64; 1000];
         for round in 1..50u64 {
@@ -250,9 +302,27 @@ mod tests {
         assert!(left.iter().all(|&v| v == 49 * 50 / 2));
     }
 
+    /// The factorization's and the model's helpers are one thread; a job that joins on it runs
+    /// its halves one after the other instead of waiting for itself.
+    #[test]
+    fn helpers_made_on_one_thread_share_one_thread_and_a_nested_join_runs_in_turn() {
+        let first = Helper::new().expect("a thread");
+        let second = Helper::new().expect("a thread");
+        assert!(std::sync::Arc::ptr_eq(&first.thread, &second.thread));
+        let elsewhere = std::thread::spawn(|| Helper::new().expect("a thread"))
+            .join()
+            .unwrap();
+        assert!(!std::sync::Arc::ptr_eq(&first.thread, &elsewhere.thread));
+        let (mut inner, mut outer) = (0, 0);
+        let r = first.join(|| outer = 1, || second.join(|| inner = 2, || 3));
+        assert_eq!((r, inner, outer), (3, 2, 1));
+        // dropped by another thread, its helper thread still stops
+        std::thread::spawn(move || drop(elsewhere)).join().unwrap();
+    }
+
     #[test]
     fn a_panic_on_the_helper_reaches_the_caller_and_the_helper_serves_on() {
-        let helper = Helper::new("solstice-test").expect("a thread");
+        let helper = Helper::new().expect("a thread");
         let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             helper.join(|| panic!("on the helper"), || 1)
         }));

@@ -68,7 +68,7 @@ impl ComponentSplit {
         if self.helper.is_none() {
             let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
             if cores >= 2 {
-                self.helper = Helper::new("solstice-model");
+                self.helper = Helper::new();
             }
             if self.helper.is_none() {
                 self.threads = 1;

@@ -254,7 +254,7 @@ impl SupernodalLblt {
         } else {
             None
         };
-        let helper = split.as_ref().and_then(|_| Helper::new("solstice-kkt"));
+        let helper = split.as_ref().and_then(|_| Helper::new());
         let split = split.filter(|_| helper.is_some());
         let other = if split.is_some() {
             work.clone()
