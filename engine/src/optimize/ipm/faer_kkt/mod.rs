@@ -742,9 +742,11 @@ impl FaerLdlt {
         let loops = self.lblt.as_mut().filter(|_| !self.opts.faer_factor);
         let res = catch_unwind(AssertUnwindSafe(|| {
             if let Some(lblt) = loops {
-                return lblt.factor(
-                    symbolic, col_ptr, row_idx, values, l_values, subdiag, fwd, inv,
-                );
+                return lblt
+                    .factor(
+                        symbolic, col_ptr, row_idx, values, l_values, subdiag, fwd, inv,
+                    )
+                    .map(Some);
             }
             let a = SparseColMatRef::new(
                 SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx),
@@ -765,17 +767,18 @@ impl FaerLdlt {
                 MemStack::new(mem),
                 Default::default(),
             );
-            Some(())
+            // finiteness is checked below
+            Some(None)
         }));
         let elapsed = t0.elapsed().as_secs_f64();
         self.bump(|s| {
             s.factorizations += 1;
             s.factor_secs += elapsed;
         });
-        if !matches!(res, Ok(Some(()))) {
+        let Ok(Some(finite)) = res else {
             self.bump(|s| s.fatal += 1);
             return ESymSolverStatus::FatalError;
-        }
+        };
         let SymbolicCholeskyRaw::Supernodal(sn) = symbolic.raw() else {
             // the symbolic analysis forces supernodes when pivoting
             self.bump(|s| s.fatal += 1);
@@ -818,7 +821,7 @@ impl FaerLdlt {
                 k += 2;
             }
         }
-        if singular || !all_finite(&self.l_values) {
+        if singular || !finite.unwrap_or_else(|| all_finite(&self.l_values)) {
             if self.opts.verbose {
                 let smallest = self.piv.iter().fold(f64::INFINITY, |m, v| m.min(v.abs()));
                 eprintln!(

@@ -97,6 +97,8 @@ struct Work {
     local_perm: Vec<usize>,
     /// one target column's update before it is placed
     sum: Vec<f64>,
+    /// every entry of the supernodes factored since the factorization began is finite
+    finite: bool,
 }
 
 /// The matrix being factored, in the analysis's order: the lower triangle of its columns.
@@ -247,6 +249,7 @@ impl SupernodalLblt {
             saved: vec![0.0; 2 * max_cols],
             local_perm: vec![0; max_cols],
             sum: vec![0.0; max_rows],
+            finite: true,
         };
         let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
         let split = if threads.min(cores) >= 2 {
@@ -276,7 +279,8 @@ impl SupernodalLblt {
     }
 
     /// Factors `P A Pᵀ = L B Lᵀ`, `A` given by the lower triangle of its columns (entries above
-    /// the diagonal are skipped), into faer's layout (see the module docs). `None` when
+    /// the diagonal are skipped), into faer's layout (see the module docs), and tells whether
+    /// every entry of the factor is finite (each block checked as it is factored). `None` when
     /// `symbolic` is not the supernodal analysis this schedule was built from or the arrays do
     /// not fit it. A zero or tiny pivot is not an error here: it shows in `B`, whose pivots the
     /// caller checks. Shared out between two threads or not, the arithmetic is the same, in the
@@ -292,7 +296,7 @@ impl SupernodalLblt {
         subdiag: &mut [f64],
         perm_fwd: &mut [usize],
         perm_inv: &mut [usize],
-    ) -> Option<()> {
+    ) -> Option<bool> {
         let SymbolicCholeskyRaw::Supernodal(sn) = symbolic.raw() else {
             return None;
         };
@@ -315,13 +319,15 @@ impl SupernodalLblt {
         };
         let schedule = &self.schedule;
         let [work, other] = &mut self.work;
+        work.finite = true;
+        other.finite = true;
         let f = Factor::new(l_values, subdiag, perm_fwd, perm_inv);
         let Some(split) = &self.split else {
             for s in 0..count {
                 // SAFETY: one thread, one supernode at a time
                 unsafe { factor_supernode(sn, schedule, work, a, s, f) };
             }
-            return Some(());
+            return Some(work.finite);
         };
         let run = |work: &mut Work, group: &[usize]| {
             for &s in group {
@@ -336,7 +342,7 @@ impl SupernodalLblt {
             || run(work, &split.groups[0]),
         );
         run(work, &split.top);
-        Some(())
+        Some(work.finite && other.finite)
     }
 }
 
@@ -408,6 +414,8 @@ unsafe fn factor_supernode(
     // SAFETY: `s`'s own columns (the contract)
     let (sub, fwd, inv) = unsafe { f.columns_mut(s0..s1) };
     eliminate_panel(block, rows, size, sub, perm, &mut work.saved);
+    // checked while the block is in cache, on the thread that factored it
+    work.finite &= super::all_finite(block);
     for (i, &p) in perm.iter().enumerate() {
         fwd[i] = s0 + p;
         inv[p] = s0 + i;
