@@ -320,7 +320,8 @@ pub struct FaerLdlt {
     order_split: usize,
     structure_ok: bool,
     k_row_abs: Vec<f64>,
-    k_norm: f64,
+    /// `‖K‖∞` of the matrix last factored, once a solve has needed it
+    k_norm: Option<f64>,
     // work
     rec: Vec<f64>,
     absrec: Vec<f64>,
@@ -419,7 +420,7 @@ impl FaerLdlt {
             order_split: 0,
             structure_ok: false,
             k_row_abs: Vec::new(),
-            k_norm: 0.0,
+            k_norm: None,
             rec: Vec::new(),
             absrec: Vec::new(),
             piv: Vec::new(),
@@ -479,23 +480,12 @@ impl FaerLdlt {
         let n = self.dim;
         let t0 = Instant::now();
 
-        // --- value sanity and norms ----------------------------------------
-        self.k_row_abs.iter_mut().for_each(|v| *v = 0.0);
-        for j in 0..n {
-            for p in self.col_ptr[j]..self.col_ptr[j + 1] {
-                let v = self.values[p];
-                if !v.is_finite() {
-                    self.bump(|s| s.fatal += 1);
-                    return ESymSolverStatus::FatalError;
-                }
-                let i = self.row_idx[p];
-                self.k_row_abs[i] += v.abs();
-                if i != j {
-                    self.k_row_abs[j] += v.abs();
-                }
-            }
+        // --- value sanity (the norm waits for a solve: a wrong inertia has none) ---
+        if !all_finite(&self.values) {
+            self.bump(|s| s.fatal += 1);
+            return ESymSolverStatus::FatalError;
         }
-        self.k_norm = self.k_row_abs.iter().cloned().fold(0.0, f64::max);
+        self.k_norm = None;
 
         // --- expected signs ------------------------------------------------
         let n_neg = if check_neg_evals {
@@ -1117,8 +1107,29 @@ impl FaerLdlt {
 
     /// Solve one column in place with refinement; returns the backward error
     /// (or `None` when the solve itself failed).
+    /// `‖K‖∞` of the matrix last factored, computed at its first solve.
+    fn k_norm(&mut self) -> f64 {
+        if let Some(norm) = self.k_norm {
+            return norm;
+        }
+        self.k_row_abs.iter_mut().for_each(|v| *v = 0.0);
+        for j in 0..self.dim {
+            for p in self.col_ptr[j]..self.col_ptr[j + 1] {
+                let (i, v) = (self.row_idx[p], self.values[p].abs());
+                self.k_row_abs[i] += v;
+                if i != j {
+                    self.k_row_abs[j] += v;
+                }
+            }
+        }
+        let norm = self.k_row_abs.iter().cloned().fold(0.0, f64::max);
+        self.k_norm = Some(norm);
+        norm
+    }
+
     fn solve_column(&mut self, b: &mut [f64]) -> Option<f64> {
         let n = self.dim;
+        let k_norm = self.k_norm();
         let mut x = std::mem::take(&mut self.work_x);
         let mut r = std::mem::take(&mut self.work_r);
         let mut best = std::mem::take(&mut self.work_best);
@@ -1139,7 +1150,7 @@ impl FaerLdlt {
                     rn = rn.max(r[i].abs());
                 }
                 let xn = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                let denom = self.k_norm * xn + bnorm;
+                let denom = k_norm * xn + bnorm;
                 let berr = if denom > 0.0 { rn / denom } else { 0.0 };
                 if berr < best_berr {
                     best_berr = berr;
