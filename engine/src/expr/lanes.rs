@@ -9,7 +9,8 @@
 //! order, as [`Code::run`]'s loop, so the results are identical. Programs with a `sum` (whose
 //! sub-program runs at its own index) take the element-at-a-time loop.
 
-use super::compile::{Binary, Code, Op};
+use super::ast::Func;
+use super::compile::{Binary, Code, Op, Unary};
 use super::eval::{apply_binary, apply_unary};
 use crate::scalar::Scalar;
 
@@ -59,13 +60,12 @@ impl Code {
                     Lane::One(x) => Lane::One(apply_unary(u, x)),
                     Lane::Arg(k) => {
                         let mut v = column(&mut spare);
-                        v.extend(args[k][..n].iter().map(|&x| apply_unary(u, x)));
+                        v.extend_from_slice(&args[k][..n]);
+                        with_unary(u, &mut v);
                         Lane::Many(v)
                     }
                     Lane::Many(mut v) => {
-                        for x in v.iter_mut() {
-                            *x = apply_unary(u, *x);
-                        }
+                        with_unary(u, &mut v);
                         Lane::Many(v)
                     }
                 },
@@ -86,8 +86,14 @@ impl Code {
                             Lane::Many(v)
                         }
                         (l, r) => {
+                            // the left operand's column, then the instruction in place
                             let mut v = column(&mut spare);
-                            v.extend((0..n).map(|i| apply_binary(b, l.at(args, i), r.at(args, i))));
+                            match l {
+                                Lane::One(a) => v.resize(n, a),
+                                Lane::Arg(k) => v.extend_from_slice(&args[k][..n]),
+                                Lane::Many(_) => unreachable!("taken by the arm above"),
+                            }
+                            with_binary(b, &mut v, &r, args, false);
                             Lane::Many(v)
                         }
                     }
@@ -130,6 +136,26 @@ impl Code {
             *o = result.at(args, i);
         }
         true
+    }
+}
+
+/// `v[i] = u(v[i])` for the instruction `u`, decided once, outside the loop.
+fn with_unary<S: Scalar>(u: Unary, v: &mut [S]) {
+    #[inline(always)]
+    fn each<S: Copy>(v: &mut [S], f: impl Fn(S) -> S) {
+        v.iter_mut().for_each(|x| *x = f(*x));
+    }
+    match u {
+        Unary::Neg => each(v, |x| -x),
+        Unary::PowI(n) => each(v, |x| x.powi(n)),
+        Unary::PowF(c) => each(v, |x| x.powf(c)),
+        Unary::Func(Func::Exp) => each(v, |x| x.exp()),
+        Unary::Func(Func::Log) => each(v, |x| x.ln()),
+        Unary::Func(Func::Sqrt) => each(v, |x| x.sqrt()),
+        Unary::Func(Func::Sin) => each(v, |x| x.sin()),
+        Unary::Func(Func::Cos) => each(v, |x| x.cos()),
+        // the rarer functions keep the one dispatch per element
+        Unary::Func(_) => each(v, |x| apply_unary(u, x)),
     }
 }
 
