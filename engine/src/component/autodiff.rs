@@ -349,7 +349,7 @@ impl<C, K> AutoDiff<C, K> {
         for j in 0..LANES.min(self.colours - first) {
             for &nz in &self.reads[first + j] {
                 let eps = &self.lane_out[self.pattern.rows[nz]].eps;
-                values[nz] = (*eps).unwrap_generic(Const::<LANES>, U1)[j];
+                values[nz] = eps.0.as_ref().map_or(0.0, |d| d[j]);
             }
         }
     }

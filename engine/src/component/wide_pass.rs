@@ -95,8 +95,13 @@ fn second_order<C: ExplicitComponent, const N: usize>(
     component.compute(&Inputs::new(&input), &mut Outputs::new(&mut output))?;
     for pass in passes {
         for &(row, entry) in &pass.reads {
-            let second = output[row].v2.unwrap_generic(Const::<N>, Const::<N>);
-            values[entry] += weights[row] * second[(pass.first, pass.second)];
+            // read in place: `unwrap_generic` would copy the whole N×N part for one entry
+            let second = output[row]
+                .v2
+                .0
+                .as_ref()
+                .map_or(0.0, |h| h[(pass.first, pass.second)]);
+            values[entry] += weights[row] * second;
         }
     }
     Ok(())
@@ -123,7 +128,7 @@ fn first_order<C: ExplicitComponent, const N: usize>(
     component.compute(&Inputs::new(&input), &mut Outputs::new(&mut output))?;
     for (colour, nonzeros) in reads.iter().enumerate() {
         for &nz in nonzeros {
-            values[nz] = output[rows[nz]].eps.unwrap_generic(Const::<N>, U1)[colour];
+            values[nz] = output[rows[nz]].eps.0.as_ref().map_or(0.0, |d| d[colour]);
         }
     }
     Ok(())
