@@ -5,7 +5,9 @@
 //! shared between this thread and a helper. The results are the same bits whichever thread
 //! computes them. The components are dealt by their measured cost at the previous call of
 //! the same kind (longest first, each to the less loaded thread), and a call whose previous
-//! cost was under [`SPLIT_ABOVE_S`] stays on this thread: waking the helper costs about 50 µs.
+//! cost was under [`SPLIT_ABOVE_S`] stays on this thread: waking the helper from sleep costs
+//! about 50 µs (within 2 ms of its last job, the factorization's or the model's, it is awake;
+//! `helper`).
 
 use super::{ModelCore, Slot};
 use crate::component::ComputeError;
