@@ -237,6 +237,8 @@ fn wait_done(shared: &Shared) -> Option<Box<dyn Any + Send>> {
 impl Drop for Thread {
     fn drop(&mut self) {
         self.shared.lock().slot = Slot::Quit;
+        // ends the helper's wait, awake or asleep
+        self.shared.has_posted.store(true, Ordering::Release);
         self.shared.posted.notify_one();
         if let Some(t) = self.thread.take() {
             let _ = t.join();
