@@ -322,15 +322,10 @@ fn a_constraint_offset_is_the_offset_written_into_the_constraint() {
         "radius2: { upper: 0.0 }",
     );
     assert!(text.contains(expr) && text.contains(bound));
-    let set = [
-        "phase.transcription.segments=8".to_string(),
-        "phase.duration=120".to_string(),
-    ];
+    let set = ["phase.transcription.segments=8", "phase.duration=120"];
     let solve = |e: &str, b: &str| {
         let t = text.replace(expr, e).replace(bound, b);
-        let registry = solstice_components::registry();
-        let mut p = solstice_engine::driver::Problem::from_text("test.yaml", &t, &set, &registry)
-            .expect("the variant loads");
+        let mut p = common::from_text_with(&t, &set).expect("the variant loads");
         p.run(&solstice_engine::driver::RunOptions::default())
     };
     let by_ref0 = solve(

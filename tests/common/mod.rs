@@ -25,7 +25,13 @@ pub fn load_error(rel: &str, set: &[&str], why: &str) -> String {
 
 /// Loads YAML text.
 pub fn from_text(text: &str) -> Result<Problem, SetupError> {
-    Problem::from_text("test.yaml", text, &[], &solstice_components::registry())
+    from_text_with(text, &[])
+}
+
+/// Loads YAML text with overrides.
+pub fn from_text_with(text: &str, set: &[&str]) -> Result<Problem, SetupError> {
+    let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+    Problem::from_text("test.yaml", text, &set, &solstice_components::registry())
 }
 
 /// Loads and runs quietly.

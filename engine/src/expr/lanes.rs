@@ -91,7 +91,7 @@ impl Code {
                             match l {
                                 Lane::One(a) => v.resize(n, a),
                                 Lane::Arg(k) => v.extend_from_slice(&args[k][..n]),
-                                Lane::Many(_) => unreachable!("taken by the arm above"),
+                                Lane::Many(w) => v.extend_from_slice(&w),
                             }
                             with_binary(b, &mut v, &r, args, false);
                             Lane::Many(v)
