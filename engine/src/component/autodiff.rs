@@ -5,6 +5,7 @@
 //! reused on every linearization. An implicit component's states are found by a damped Newton
 //! iteration on its own residuals, with the Jacobian from the same dual passes.
 
+use super::fused::{self, FusedReads};
 use super::hessian::{HessianPattern, HessianPlan, SecondOrder};
 use super::io::{Inputs, Io, Linearity, Outputs, PartialWrt};
 use super::sparsity::{Pattern, Sparsity};
@@ -65,6 +66,15 @@ pub struct AutoDiff<C, K> {
     hyper_out: Vec<HyperDual64>,
     lane_in: Vec<DualSVec64<LANES>>,
     lane_out: Vec<DualSVec64<LANES>>,
+    /// Whether linearizations keep their second derivatives (`fuse_second_order`).
+    fuse: bool,
+    /// Where the partials are read from the second-order passes, planned at the first fused
+    /// linearization; `Some(None)` when they cannot be.
+    fused: Option<Option<FusedReads>>,
+    /// The second derivatives the last fused linearization kept, in the plan's read order.
+    seconds: Vec<f64>,
+    /// The inputs they were computed at; `None` when there are none for the current plan.
+    seconds_at: Option<Vec<f64>>,
     _kind: PhantomData<K>,
 }
 
@@ -160,6 +170,10 @@ impl<C, K> AutoDiff<C, K> {
             // only explicit components take the vector-dual passes
             lane_in: vec![DualSVec64::from_re(0.0); if implicit { 0 } else { n_in }],
             lane_out: vec![DualSVec64::from_re(0.0); if implicit { 0 } else { n_out }],
+            fuse: false,
+            fused: None,
+            seconds: Vec::new(),
+            seconds_at: None,
             _kind: PhantomData,
         })
     }
@@ -192,6 +206,14 @@ impl<C, K> AutoDiff<C, K> {
         let sub = Pattern::new(p.nrows, p.ncols, positions);
         self.plan = std::sync::OnceLock::from(HessianPlan::new(&sub, &self.second));
         self.hyper_seeds = seeds_of(&sub);
+        self.forget_fused();
+    }
+
+    /// Drops the fused reads and the kept second derivatives: the passes they were planned
+    /// on have changed.
+    fn forget_fused(&mut self) {
+        self.fused = None;
+        self.seconds_at = None;
     }
 
     /// Marks the columns that move and replans the first-order passes over them. The entries
@@ -202,6 +224,7 @@ impl<C, K> AutoDiff<C, K> {
             .map(|c| columns.get(c).copied().unwrap_or(true))
             .collect();
         self.kept = None;
+        self.forget_fused();
         let moving = self.moving.clone();
         self.plan_first(&moving);
         self.inactive = (0..self.pattern.nnz())
@@ -262,6 +285,7 @@ impl<C, K> AutoDiff<C, K> {
         if any {
             let seeded: Vec<bool> = moving.iter().zip(constant).map(|(m, c)| *m && !c).collect();
             self.plan_first(&seeded);
+            self.forget_fused();
         }
     }
 
@@ -481,6 +505,9 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         _outputs: &[f64],
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
+        if let Some(done) = self.linearize_fused(inputs, values) {
+            return done;
+        }
         self.write_known(values);
         if self.colours > LANE_THRESHOLD {
             let seeding = Seeding {
@@ -543,6 +570,14 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         self.restrict_plan(columns, rows);
     }
 
+    fn fuse_second_order(&mut self, on: bool) {
+        self.fuse = on;
+        if !on {
+            self.forget_fused();
+            self.seconds = Vec::new();
+        }
+    }
+
     fn second_order_passes(&self) -> usize {
         self.plan().passes.len()
     }
@@ -555,6 +590,10 @@ impl<C: ExplicitComponent> Discipline for AutoDiff<C, ExplicitKind> {
         values: &mut [f64],
     ) -> Result<(), ComputeError> {
         values.fill(0.0);
+        if self.seconds_at.as_deref() == Some(inputs) {
+            fused::weigh(&self.plan().passes, &self.seconds, weights, values);
+            return check_partials_finite(values);
+        }
         let plan = self.plan();
         if plan.passes.len() > 1 && self.component.hessian_in_one_pass() {
             let seeding = Seeding {
@@ -593,6 +632,85 @@ fn check_partials_finite(values: &[f64]) -> Result<(), ComputeError> {
             values[k]
         ))),
         None => Ok(()),
+    }
+}
+
+impl<C: ExplicitComponent> AutoDiff<C, ExplicitKind> {
+    /// A linearization by the one vector pass of the second derivatives that keeps them
+    /// ([`fused`]); `None`, with `values` untouched, when it is not asked for or cannot be
+    /// done. The first linearization takes the first-order passes, which find the constant
+    /// partials.
+    fn linearize_fused(
+        &mut self,
+        inputs: &[f64],
+        values: &mut [f64],
+    ) -> Option<Result<(), ComputeError>> {
+        if !self.fuse || self.kept.is_none() {
+            return None;
+        }
+        if self.fused.is_none() {
+            let passes = &self.plan().passes;
+            let one_pass = passes.len() > 1
+                && self.component.hessian_in_one_pass()
+                && wide_pass::ONE_PASS_WIDTHS.contains(&self.hyper_seeds.len());
+            let planned = one_pass
+                .then(|| FusedReads::new(&self.pattern, &self.reads, &self.hyper_seeds, passes))
+                .flatten();
+            self.fused = Some(planned);
+        }
+        let Some(Some(reads)) = self.fused.take() else {
+            self.fused = Some(None);
+            return None;
+        };
+        let mut seconds = std::mem::take(&mut self.seconds);
+        seconds.resize(reads.seconds, 0.0);
+        self.write_known(values);
+        let result = self
+            .fused_pass(inputs, &reads, values, &mut seconds)
+            .and_then(|()| check_partials_finite(values));
+        self.fused = Some(Some(reads));
+        self.seconds = seconds;
+        let mut at = self.seconds_at.take().unwrap_or_default();
+        if result.is_ok() {
+            at.clear();
+            at.extend_from_slice(inputs);
+            self.seconds_at = Some(at);
+        }
+        Some(result)
+    }
+
+    /// The one vector pass at `inputs`: the partials read as `reads` says into `values`, the
+    /// unweighted second derivatives into `seconds`.
+    fn fused_pass(
+        &self,
+        inputs: &[f64],
+        reads: &FusedReads,
+        values: &mut [f64],
+        seconds: &mut [f64],
+    ) -> Result<(), ComputeError> {
+        let seeding = Seeding {
+            inputs,
+            n_out: self.hyper_out.len(),
+            seeds: &self.hyper_seeds,
+        };
+        wide_pass::fused(
+            &self.component,
+            &seeding,
+            &self.plan().passes,
+            &reads.by_colour,
+            &self.pattern.rows,
+            values,
+            seconds,
+        )
+        .expect("the width is checked when the reads are planned")
+    }
+}
+
+#[cfg(test)]
+impl<C, K> AutoDiff<C, K> {
+    /// Whether second derivatives kept by a fused linearization are waiting.
+    pub(crate) fn keeps_second_order(&self) -> bool {
+        self.seconds_at.is_some()
     }
 }
 

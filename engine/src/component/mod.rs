@@ -9,6 +9,7 @@
 //! linearizes by seeding dual numbers, one pass per column colour of the declared sparsity.
 
 mod autodiff;
+mod fused;
 mod hessian;
 mod inner_solve;
 mod io;

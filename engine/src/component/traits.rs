@@ -153,6 +153,12 @@ pub trait Discipline: Send {
     /// and cost no dual passes. The pattern is unchanged, so the values keep their layout. A
     /// discipline without the notion ignores it and computes them all.
     fn restrict_first_order(&mut self, _columns: &[bool]) {}
+    /// Asks that each linearization also keep the unweighted second derivatives at its inputs,
+    /// from the same passes, so that a [`Discipline::weighted_hessian`] at those inputs only
+    /// weighs them. An interior point asks for the Jacobian and then the Hessian at every
+    /// iterate; a caller that never asks for Hessians leaves it off, since second-order
+    /// passes cost more than first-order ones. A discipline without the notion ignores it.
+    fn fuse_second_order(&mut self, _on: bool) {}
     /// Hyper-dual passes one weighted Hessian takes.
     fn second_order_passes(&self) -> usize {
         0

@@ -8,6 +8,9 @@
 //!   `∂²rᵢ/∂a∂b`, read from the same plan (pass `(a, b)`'s entry is the Hessian part's `(a, b)`
 //!   element). The arithmetic is about the same; what is saved is everything else, so a
 //!   component asks for it ([`ExplicitComponent::hessian_in_one_pass`]).
+//! - **Both at once.** A linearization that keeps its second derivatives for a Hessian to
+//!   follow ([`super::fused`]) runs the same pass and reads the partials from its first-order
+//!   part as well.
 //! - **First derivatives.** The blanket adapter seeds up to eight colours at once on
 //!   `DualSVec64<8>` numbers; a component with three to seven colours gets a pass exactly that
 //!   wide instead, without unused lanes. Each lane is computed on its own, so the partials are
@@ -31,6 +34,9 @@ macro_rules! at_width {
         }
     };
 }
+
+/// The colour counts served by the one second-order pass.
+pub(crate) const ONE_PASS_WIDTHS: std::ops::RangeInclusive<usize> = 2..=8;
 
 /// What a pass reads: the component's inputs, its output count and the columns seeded per
 /// colour.
@@ -57,6 +63,27 @@ pub(crate) fn weighted_hessian<C: ExplicitComponent>(
     )
 }
 
+/// The one vector pass of a linearization that keeps its second derivatives
+/// ([`super::fused`]): the partials into `partials` (nonzero `nz` read from row `rows[nz]`'s
+/// first-order lane `colour`, for each `(nz, colour)` of `reads`) and every pass's reads,
+/// unweighted and in order, into `seconds`; `None` when the colour count is outside `2..=8`.
+pub(crate) fn fused<C: ExplicitComponent>(
+    component: &C,
+    seeding: &Seeding,
+    passes: &[Pass],
+    reads: &[(usize, usize)],
+    rows: &[usize],
+    partials: &mut [f64],
+    seconds: &mut [f64],
+) -> Option<Result<(), ComputeError>> {
+    at_width!(
+        seeding.seeds.len(),
+        C,
+        [2, 3, 4, 5, 6, 7, 8],
+        second_order_kept(component, seeding, passes, reads, rows, partials, seconds)
+    )
+}
+
 /// Writes the partials into `values` (nonzero `nz` of colour `k` read from row `rows[nz]`'s
 /// lane `k`); `None` when the colour count is outside `3..=7`, leaving `values` untouched.
 pub(crate) fn linearize<C: ExplicitComponent>(
@@ -74,13 +101,11 @@ pub(crate) fn linearize<C: ExplicitComponent>(
     )
 }
 
-fn second_order<C: ExplicitComponent, const N: usize>(
+/// The component run once on `Dual2SVec64<N>` numbers seeded per colour.
+fn second_order_run<C: ExplicitComponent, const N: usize>(
     component: &C,
     seeding: &Seeding,
-    passes: &[Pass],
-    weights: &[f64],
-    values: &mut [f64],
-) -> Result<(), ComputeError> {
+) -> Result<Vec<Dual2SVec64<N>>, ComputeError> {
     let mut input: Vec<Dual2SVec64<N>> = seeding
         .inputs
         .iter()
@@ -93,16 +118,53 @@ fn second_order<C: ExplicitComponent, const N: usize>(
     }
     let mut output = vec![Dual2SVec64::<N>::from_re(0.0); seeding.n_out];
     component.compute(&Inputs::new(&input), &mut Outputs::new(&mut output))?;
+    Ok(output)
+}
+
+/// Row `row`'s second derivative in the colours of `pass`, read in place: `unwrap_generic`
+/// would copy the whole N×N part for one entry.
+fn second_of<const N: usize>(output: &[Dual2SVec64<N>], row: usize, pass: &Pass) -> f64 {
+    output[row]
+        .v2
+        .0
+        .as_ref()
+        .map_or(0.0, |h| h[(pass.first, pass.second)])
+}
+
+fn second_order<C: ExplicitComponent, const N: usize>(
+    component: &C,
+    seeding: &Seeding,
+    passes: &[Pass],
+    weights: &[f64],
+    values: &mut [f64],
+) -> Result<(), ComputeError> {
+    let output = second_order_run::<C, N>(component, seeding)?;
     for pass in passes {
         for &(row, entry) in &pass.reads {
-            // read in place: `unwrap_generic` would copy the whole N×N part for one entry
-            let second = output[row]
-                .v2
-                .0
-                .as_ref()
-                .map_or(0.0, |h| h[(pass.first, pass.second)]);
-            values[entry] += weights[row] * second;
+            values[entry] += weights[row] * second_of(&output, row, pass);
         }
+    }
+    Ok(())
+}
+
+fn second_order_kept<C: ExplicitComponent, const N: usize>(
+    component: &C,
+    seeding: &Seeding,
+    passes: &[Pass],
+    reads: &[(usize, usize)],
+    rows: &[usize],
+    partials: &mut [f64],
+    seconds: &mut [f64],
+) -> Result<(), ComputeError> {
+    let output = second_order_run::<C, N>(component, seeding)?;
+    let kept = passes
+        .iter()
+        .flat_map(|pass| pass.reads.iter().map(move |&(row, _)| (row, pass)));
+    for (slot, (row, pass)) in seconds.iter_mut().zip(kept) {
+        *slot = second_of(&output, row, pass);
+    }
+    for &(nz, colour) in reads {
+        partials[nz] = output[rows[nz]].v1.0.as_ref().map_or(0.0, |d| d[colour]);
     }
     Ok(())
 }

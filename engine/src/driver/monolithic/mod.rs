@@ -125,8 +125,12 @@ pub struct MonolithicProblem<'a> {
     /// gradient usually asks first), s.
     pub jacobian_time: f64,
     /// Wall time of the second derivatives alone (the reverse pass and the components'
-    /// weighted Hessians, after the partials), s.
+    /// weighted Hessians, after the partials), s. From the first Hessian on, the components
+    /// keep their second derivatives from the linearization's passes
+    /// ([`crate::component::Discipline::fuse_second_order`]), so those passes count in `jacobian_time`.
     pub hessian_time: f64,
+    /// Whether the components have been asked to keep their second derivatives.
+    fused: bool,
     /// The components' partials and Hessians shared between two threads.
     split: ComponentSplit,
 }
@@ -137,6 +141,7 @@ impl<'a> MonolithicProblem<'a> {
     pub fn release_model(self) {
         for slot in self.model.core.slots.iter_mut() {
             slot.discipline.restrict_first_order(&[]);
+            slot.discipline.fuse_second_order(false);
         }
     }
 
@@ -334,6 +339,7 @@ impl<'a> MonolithicProblem<'a> {
             model_time: 0.0,
             jacobian_time: 0.0,
             hessian_time: 0.0,
+            fused: false,
             split: ComponentSplit::new(1),
         })
     }
@@ -640,6 +646,14 @@ impl Nlp for MonolithicProblem<'_> {
     ) -> Result<(), EvalError> {
         if self.hess.is_none() {
             return Err(EvalError::new("", "a component has no second derivatives"));
+        }
+        if !self.fused {
+            // Hessians are asked for: from the next linearization on, its passes keep the
+            // second derivatives for the Hessian at the same point
+            for slot in self.model.core.slots.iter_mut() {
+                slot.discipline.fuse_second_order(true);
+            }
+            self.fused = true;
         }
         self.linearize(x)?;
         let clock = std::time::Instant::now();
