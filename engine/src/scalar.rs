@@ -10,7 +10,7 @@
 use num_dual::DualNum;
 
 /// A number that carries a value and, for dual types, derivative parts.
-pub trait Scalar: DualNum<Primitive = f64> + Copy + Send + Sync {
+pub trait Scalar: DualNum<Primitive = f64> + Copy + Send + Sync + 'static {
     /// The real part (the value of the function, without derivatives).
     fn value(&self) -> f64 {
         self.re()
@@ -40,7 +40,7 @@ pub trait Scalar: DualNum<Primitive = f64> + Copy + Send + Sync {
     }
 }
 
-impl<T: DualNum<Primitive = f64> + Copy + Send + Sync> Scalar for T {}
+impl<T: DualNum<Primitive = f64> + Copy + Send + Sync + 'static> Scalar for T {}
 
 /// Re-exports of the num-dual types the engine seeds; components should not need them.
 pub mod dual {

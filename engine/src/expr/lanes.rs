@@ -11,6 +11,7 @@
 
 use super::ast::Func;
 use super::compile::{Binary, Code, Op, Unary};
+use super::dual2_columns::{self, Operand};
 use super::eval::{apply_binary, apply_unary};
 use crate::scalar::Scalar;
 
@@ -141,6 +142,9 @@ impl Code {
 
 /// `v[i] = u(v[i])` for the instruction `u`, decided once, outside the loop.
 fn with_unary<S: Scalar>(u: Unary, v: &mut [S]) {
+    if dual2_columns::unary(u, v) {
+        return;
+    }
     #[inline(always)]
     fn each<S: Copy>(v: &mut [S], f: impl Fn(S) -> S) {
         v.iter_mut().for_each(|x| *x = f(*x));
@@ -162,6 +166,14 @@ fn with_unary<S: Scalar>(u: Unary, v: &mut [S]) {
 /// `v[i] = v[i] ∘ other[i]` (or `other[i] ∘ v[i]` when `swapped`) for the instruction `b`,
 /// with the instruction and the operand's kind decided once, outside the loop.
 fn with_binary<S: Scalar>(b: Binary, v: &mut [S], other: &Lane<S>, args: &[&[S]], swapped: bool) {
+    let operand = match other {
+        Lane::One(c) => Operand::One(*c),
+        Lane::Arg(k) => Operand::Column(args[*k]),
+        Lane::Many(w) => Operand::Column(w),
+    };
+    if dual2_columns::binary(b, v, operand, swapped) {
+        return;
+    }
     match b {
         Binary::Add => zip(v, other, args, swapped, |x, y| x + y),
         Binary::Sub => zip(v, other, args, swapped, |x, y| x - y),

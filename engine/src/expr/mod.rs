@@ -18,6 +18,7 @@
 mod assign;
 mod ast;
 mod compile;
+mod dual2_columns;
 mod eval;
 mod lanes;
 mod lexer;
