@@ -23,7 +23,7 @@ pub struct SparseLu {
 }
 
 impl SparseLu {
-    /// A pattern of an `n × n` matrix with nonzeros at (rows[k], cols[k]).
+    /// A pattern of an `n × n` matrix with nonzeros at `(rows[k], cols[k])`.
     pub fn new(n: usize, rows: &[usize], cols: &[usize]) -> Result<Self, String> {
         let pairs: Vec<Pair<usize, usize>> = rows
             .iter()

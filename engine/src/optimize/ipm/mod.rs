@@ -8,6 +8,23 @@
 //! Hessian of the Lagrangian or limited-memory BFGS, user scaling, warm-start multipliers),
 //! streams each iteration to the engine's observer, and maps IPOPT's return codes onto the
 //! engine's [`Status`].
+//!
+//! # Figures
+//!
+//! On the SRHALE reference horizon (`problems/bench/srhale_horizon_reference.yaml`, 1,882
+//! variables, the formulation CasADi's script solves), measured on this project's 2-core
+//! machine:
+//!
+//! - With pounce's own defaults and FERAL, its pure-Rust sparse LDLᵀ, it took 83 iterations
+//!   and 1.04–1.14 s, against CasADi + IPOPT (MUMPS) at 74 iterations and 0.45 s.
+//! - The levers were those the issue named: the KKT solve and the derivatives, not the
+//!   algorithm. The faer backend (`faer_kkt`: a KKT-aware ordering, a supernodal LBLᵀ written
+//!   as loops, independent subtrees on two threads), `expr` Hessians in one vector pass kept
+//!   from the Jacobian's pass, and the CasADi script's own constraint form.
+//! - On 2026-12-15: 72 iterations, 0.22 s median, against CasADi's 0.46 s in interleaved runs
+//!   (0.48×). Of a 0.22 s solve, the 113 factorizations take 0.057 s, the 144 solves 0.026 s,
+//!   the derivatives 0.043 s and the model 0.008 s; the rest, about 0.09 s, is pounce's own
+//!   work on its vectors.
 
 mod bridge;
 mod faer_kkt;
