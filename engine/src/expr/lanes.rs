@@ -263,6 +263,51 @@ mod tests {
         }
     }
 
+    /// On the one-pass Hessians' numbers, whose sums, products and chain-rule functions the
+    /// columns take in place (`dual2_columns`), every element gets the element loop's values.
+    #[test]
+    fn lanes_in_place_give_the_element_loop_s_values() {
+        use nalgebra::{Const, U1};
+        use num_dual::{Derivative, Dual2SVec64};
+        type D = Dual2SVec64<2>;
+        let n = 5;
+        let seeded = |k: usize, shift: f64| -> Vec<D> {
+            (0..n)
+                .map(|i| {
+                    let mut d = D::from_re(0.8 + 0.3 * i as f64 + shift);
+                    d.v1 = Derivative::derivative_generic(U1, Const::<2>, k);
+                    d
+                })
+                .collect()
+        };
+        let (a, b) = (seeded(0, 0.0), seeded(1, 0.45));
+        let c = [D::from_re(2.5)];
+        for text in [
+            "y = a*b + c",
+            "y = sin(a)/c - exp(-c*a)*b",
+            "y = (a - b)*(a + b)*cos(b) - sqrt(a)*log(b)",
+            "y = 3 - a*a*b/2 + c*(b - a)",
+        ] {
+            let e = Expression::parse(text).unwrap();
+            let all: [(&str, &[D]); 3] = [("a", &a), ("b", &b), ("c", &c)];
+            let args: Vec<&[D]> = e
+                .inputs()
+                .iter()
+                .map(|name| all.iter().find(|(k, _)| k == name).unwrap().1)
+                .collect();
+            let (mut lanes, mut elements) = (vec![D::from_re(0.0); n], vec![D::from_re(0.0); n]);
+            assert!(e.code.run_lanes(&args, &mut lanes), "{text}");
+            e.code.run_elements(&args, &mut elements);
+            for (x, y) in lanes.iter().zip(&elements) {
+                assert!(
+                    x.re == y.re && x.v1 == y.v1 && x.v2 == y.v2,
+                    "{text}: {x:?} vs {y:?}"
+                );
+                assert!(x.v2.0.is_some(), "{text}: no second derivatives");
+            }
+        }
+    }
+
     /// A program with a sum keeps the element loop.
     #[test]
     fn a_sum_takes_the_element_loop() {
