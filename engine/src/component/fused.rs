@@ -11,22 +11,21 @@
 //! derivatives. The Hessian's call at the same inputs then only weighs them, and no
 //! first-order pass runs at all.
 //!
+//! That holds only where the second-order colouring separates, in every row that has a
+//! partial to read, the columns that were seeded. It is planned on the restricted
+//! second-order passes (a constant table input, an output nobody weighs), so it is checked:
+//! every partial the first-order passes would compute must be in a seeded column whose colour
+//! no other seeded column shares in that row. Where that fails, [`FusedReads::new`] says
+//! `None` and the two kinds of pass stay apart.
+//!
+//! The second derivatives are kept in the plan's read order, and weighed in that order, so the
+//! Hessian is the same bits as the one computed at its own call.
+//!
 //! The hyper-dual passes (one per pair of colours) are left apart. They would save only their
 //! first-order passes, the cheapest part, and on the cold SRHALE horizon
 //! (`problems/srhale/path_horizon.yaml`) their partials' different rounding (num-dual's
 //! quotient rule groups `inv·inv` differently on each type) took the solve from 107 to 130
 //! iterations.
-//!
-//! That holds only where the second-order colouring separates, in every row that has a
-//! partial to read, the columns that were seeded. It is planned on the restricted
-//! second-order passes (a constant table input, an output nobody weighs), so it is checked:
-//! every partial the first-order passes would compute must be in a seeded column whose colour
-//! no other seeded column shares in that row, and every such colour must be seeded by some
-//! pass. Where that fails, [`FusedReads::new`] says `None` and the two kinds of pass stay
-//! apart.
-//!
-//! The second derivatives are kept in the plan's read order, and weighed in that order, so the
-//! Hessian is the same bits as the one computed at its own call.
 
 use super::hessian::Pass;
 use super::sparsity::Pattern;
