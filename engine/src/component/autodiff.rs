@@ -693,16 +693,14 @@ impl<C: ExplicitComponent> AutoDiff<C, ExplicitKind> {
             n_out: self.hyper_out.len(),
             seeds: &self.hyper_seeds,
         };
-        wide_pass::fused(
-            &self.component,
-            &seeding,
-            &self.plan().passes,
-            &reads.by_colour,
-            &self.pattern.rows,
-            values,
+        let kept = wide_pass::Kept {
+            reads: &reads.by_colour,
+            rows: &self.pattern.rows,
+            partials: values,
             seconds,
-        )
-        .expect("the width is checked when the reads are planned")
+        };
+        wide_pass::fused(&self.component, &seeding, &self.plan().passes, kept)
+            .expect("the width is checked when the reads are planned")
     }
 }
 

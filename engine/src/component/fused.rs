@@ -256,8 +256,25 @@ mod tests {
         for (a, b) in p.iter().zip(&q) {
             assert!((a - b).abs() <= 1e-14 * b.abs().max(1.0), "{a} vs {b}");
         }
-        // z's constant partials are the kept ones
-        assert!(p.iter().filter(|&&v| v == 3.0).count() >= n);
+        // against the derivatives by hand: ∂y/∂a = b² + c·cos a/b, ∂y/∂b = 2ab − c·sin a/b²,
+        // ∂y/∂c = sin a/b, and z's constant ∂z/∂c = 3
+        let pattern = fused.pattern().clone();
+        for (nz, &got) in p.iter().enumerate() {
+            let (row, col) = (pattern.rows[nz], pattern.cols[nz]);
+            let k = row % n;
+            let (a, b, c) = (x2[k], x2[n + k], x2[2 * n + k]);
+            let exact = match (row / n, col / n) {
+                (0, 0) => b * b + c * a.cos() / b,
+                (0, 1) => 2.0 * a * b - c * a.sin() / (b * b),
+                (0, 2) => a.sin() / b,
+                (1, 2) => 3.0,
+                other => unreachable!("{other:?} is not in the pattern"),
+            };
+            assert!(
+                (got - exact).abs() <= 1e-14 * exact.abs().max(1.0),
+                "{got} vs {exact}"
+            );
+        }
         // the Hessian at the same inputs only weighs what was kept: the same bits as the one
         // computed at its own call; at other inputs it is computed
         assert_eq!(hessian(&mut fused, &x2, &w), hessian(&mut apart, &x2, &w));

@@ -63,24 +63,29 @@ pub(crate) fn weighted_hessian<C: ExplicitComponent>(
     )
 }
 
-/// The one vector pass of a linearization that keeps its second derivatives
-/// ([`super::fused`]): the partials into `partials` (nonzero `nz` read from row `rows[nz]`'s
-/// first-order lane `colour`, for each `(nz, colour)` of `reads`) and every pass's reads,
-/// unweighted and in order, into `seconds`; `None` when the colour count is outside `2..=8`.
+/// Where the one vector pass of a linearization that keeps its second derivatives
+/// ([`super::fused`]) writes: the partials into `partials` (nonzero `nz` read from row
+/// `rows[nz]`'s first-order lane `colour`, for each `(nz, colour)` of `reads`), and every
+/// pass's reads, unweighted and in order, into `seconds`.
+pub(crate) struct Kept<'a> {
+    pub reads: &'a [(usize, usize)],
+    pub rows: &'a [usize],
+    pub partials: &'a mut [f64],
+    pub seconds: &'a mut [f64],
+}
+
+/// The one vector pass that fills `kept`; `None` when the colour count is outside `2..=8`.
 pub(crate) fn fused<C: ExplicitComponent>(
     component: &C,
     seeding: &Seeding,
     passes: &[Pass],
-    reads: &[(usize, usize)],
-    rows: &[usize],
-    partials: &mut [f64],
-    seconds: &mut [f64],
+    kept: Kept,
 ) -> Option<Result<(), ComputeError>> {
     at_width!(
         seeding.seeds.len(),
         C,
         [2, 3, 4, 5, 6, 7, 8],
-        second_order_kept(component, seeding, passes, reads, rows, partials, seconds)
+        second_order_kept(component, seeding, passes, kept)
     )
 }
 
@@ -151,20 +156,21 @@ fn second_order_kept<C: ExplicitComponent, const N: usize>(
     component: &C,
     seeding: &Seeding,
     passes: &[Pass],
-    reads: &[(usize, usize)],
-    rows: &[usize],
-    partials: &mut [f64],
-    seconds: &mut [f64],
+    kept: Kept,
 ) -> Result<(), ComputeError> {
     let output = second_order_run::<C, N>(component, seeding)?;
-    let kept = passes
+    let reads = passes
         .iter()
         .flat_map(|pass| pass.reads.iter().map(move |&(row, _)| (row, pass)));
-    for (slot, (row, pass)) in seconds.iter_mut().zip(kept) {
+    for (slot, (row, pass)) in kept.seconds.iter_mut().zip(reads) {
         *slot = second_of(&output, row, pass);
     }
-    for &(nz, colour) in reads {
-        partials[nz] = output[rows[nz]].v1.0.as_ref().map_or(0.0, |d| d[colour]);
+    for &(nz, colour) in kept.reads {
+        kept.partials[nz] = output[kept.rows[nz]]
+            .v1
+            .0
+            .as_ref()
+            .map_or(0.0, |d| d[colour]);
     }
     Ok(())
 }

@@ -31,7 +31,7 @@ pub(super) enum Operand<'a, S> {
 }
 
 /// `v[i] = v[i] ∘ w[i]` (`w[i] ∘ v[i]` when `swapped`) in place, for `b` a sum, difference,
-/// product or quotient, when `S` is `Dual2SVec64<N>` with `N` in `1..=8`; `false`, with `v`
+/// product or quotient, when `S` is `Dual2SVec64<N>` with `N` in `2..=8` (the one pass's widths); `false`, with `v`
 /// untouched, otherwise.
 pub(super) fn binary<S: Scalar>(b: Binary, v: &mut [S], other: Operand<S>, swapped: bool) -> bool {
     macro_rules! widths {
@@ -47,13 +47,13 @@ pub(super) fn binary<S: Scalar>(b: Binary, v: &mut [S], other: Operand<S>, swapp
             )*
         };
     }
-    widths!(1, 2, 3, 4, 5, 6, 7, 8);
+    widths!(2, 3, 4, 5, 6, 7, 8);
     false
 }
 
 /// `v[i] = u(v[i])` in place, for `u` one of the functions num-dual differentiates by its
 /// chain rule (sine, cosine, exponential, logarithm, square root), when `S` is
-/// `Dual2SVec64<N>` with `N` in `1..=8`; `false`, with `v` untouched, otherwise.
+/// `Dual2SVec64<N>` with `N` in `2..=8` (the one pass's widths); `false`, with `v` untouched, otherwise.
 pub(super) fn unary<S: Scalar>(u: Unary, v: &mut [S]) -> bool {
     let f: fn(Dual2_64) -> Dual2_64 = match u {
         Unary::Func(Func::Sin) => |x| x.sin(),
@@ -74,7 +74,7 @@ pub(super) fn unary<S: Scalar>(u: Unary, v: &mut [S]) -> bool {
             )*
         };
     }
-    widths!(1, 2, 3, 4, 5, 6, 7, 8);
+    widths!(2, 3, 4, 5, 6, 7, 8);
     false
 }
 
